@@ -1,0 +1,28 @@
+#include "core/paths.h"
+
+#include <cstdlib>
+
+#ifndef FORESIGHT_SOURCE_DIR
+#error "FORESIGHT_SOURCE_DIR must be defined by the build"
+#endif
+#ifndef FORESIGHT_GIT_REVISION
+#define FORESIGHT_GIT_REVISION "unknown"
+#endif
+
+namespace foresight {
+
+std::string RepoRoot() {
+  if (const char* env = std::getenv("FORESIGHT_ROOT"); env != nullptr && env[0] != '\0') {
+    return env;
+  }
+  return FORESIGHT_SOURCE_DIR;
+}
+
+std::string RepoPath(const std::string& relative) {
+  if (!relative.empty() && relative[0] == '/') return relative;
+  return RepoRoot() + "/" + relative;
+}
+
+std::string GitRevision() { return FORESIGHT_GIT_REVISION; }
+
+}  // namespace foresight
