@@ -30,7 +30,19 @@ struct ArenaInfo {
   std::array<double, 2> workspace_offset;  // xy added to table-frame region coordinates, m
   std::array<double, 3> agentview_pos;   // camera position, world, m
   std::array<double, 4> agentview_quat;  // camera orientation, wxyz
+  // Extensions (sim helper): the support table, if any. The table is a static body named
+  // kTableBody whose top surface is at support_top_z, centred at table_center_xy.
+  bool has_table = true;
+  std::array<double, 3> table_size{};      // full extents x, y, thickness, m
+  std::array<double, 2> table_center_xy{};  // world xy of the table centre, m
+  bool robot_on_mount = true;               // a pedestal is drawn under the base
 };
+
+// Names of arena elements other code may look up.
+inline constexpr const char* kTableBody = "table";       // static body (absent on kFloor)
+inline constexpr const char* kTableTopGeom = "table/top";  // the collision box of the top
+inline constexpr const char* kFloorGeom = "floor";         // the ground plane (z = 0)
+inline constexpr const char* kAgentviewCamera = "agentview";  // fixed camera, fovy 45
 ArenaInfo GetArenaInfo(Arena arena);
 
 // XML contributed by one object or fixture.
@@ -51,7 +63,9 @@ struct SceneXmlOptions {
 };
 
 // Returns the complete MJCF text: compiler/option settings, the arena, the robot with its
-// cameras, and every fragment in order.
+// cameras, and every fragment in order (fragments' worldbody after the robot's). Every name the
+// arena and robot define starts with "arena/", "robot0/", "table", "floor" or "agentview".
+// Mesh/texture files referenced by fragments must use absolute paths (e.g. RepoPath(...)).
 std::string ComposeSceneXml(const SceneXmlOptions& options,
                             const std::vector<XmlFragment>& fragments);
 
