@@ -134,6 +134,11 @@ void Env::Reset(const SimState& state) {
     failed_ = true;
     failure_reason_ = e.what();
   }
+  // mj_forward's constraint solve rewrites the warm start; put back the saved one so the next
+  // Step starts exactly where the saved trajectory would have.
+  if (!state.qacc_warmstart.empty()) {
+    CopyIn(state.qacc_warmstart, data_->qacc_warmstart, m->nv, "qacc_warmstart", name);
+  }
 }
 
 SimState Env::GetState() const {

@@ -93,7 +93,7 @@ ArenaLook LookOf(Arena arena) {
       return {"0.42 0.42 0.44", "0.36 0.36 0.38", 10, "0.66 0.58 0.47", "0.35 0.3 0.25",
               "0.78 0.78 0.8"};
     case Arena::kKitchen:
-      return {"0.86 0.86 0.84", "0.45 0.52 0.6", 14, "0.9 0.9 0.88", "0.6 0.6 0.62",
+      return {"0.8 0.8 0.78", "0.45 0.52 0.6", 14, "0.82 0.82 0.8", "0.6 0.6 0.62",
               "0.93 0.86 0.72"};
     case Arena::kLivingRoom:
       return {"0.56 0.33 0.28", "0.5 0.3 0.25", 20, "0.36 0.23 0.14", "0.25 0.16 0.1",
@@ -120,7 +120,7 @@ void AppendArenaAssets(Arena arena, std::ostringstream& os) {
 
 void AppendArenaWorld(Arena arena, const ArenaInfo& info, std::ostringstream& os) {
   os << "    <light name=\"arena/sun\" directional=\"true\" castshadow=\"false\" pos=\"0.5 0 3\""
-        " dir=\"-0.3 0 -1\" diffuse=\"0.55 0.55 0.55\" specular=\"0.1 0.1 0.1\"/>\n"
+        " dir=\"-0.3 0 -1\" diffuse=\"0.45 0.45 0.45\" specular=\"0.1 0.1 0.1\"/>\n"
      << "    <geom name=\"" << kFloorGeom
      << "\" type=\"plane\" size=\"3 3 0.05\" material=\"arena/floor_mat\"/>\n";
   // Visual-only walls behind and beside the robot give the agentview a bounded background.
@@ -173,12 +173,12 @@ std::string ComposeSceneXml(const SceneXmlOptions& options,
   os << "<mujoco model=\"foresight_" << ArenaName(options.arena) << "\">\n"
      << "  <compiler autolimits=\"true\" angle=\"radian\"/>\n"
      << "  <option timestep=\"0.002\" integrator=\"implicit\"/>\n"
-     << "  <size njmax=\"3000\" nconmax=\"800\"/>\n"
+     << "  <size njmax=\"2000\" nconmax=\"500\" nstack=\"1000000\"/>\n"
      << "  <visual>\n"
      << "    <global offwidth=\"" << options.offscreen_width << "\" offheight=\""
      << options.offscreen_height << "\"/>\n"
      << "    <quality shadowsize=\"0\" offsamples=\"0\"/>\n"
-     << "    <headlight ambient=\"0.35 0.35 0.35\" diffuse=\"0.45 0.45 0.45\""
+     << "    <headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.3 0.3 0.3\""
         " specular=\"0.05 0.05 0.05\"/>\n"
      << "    <map znear=\"0.005\" zfar=\"30\"/>\n"
      << "  </visual>\n";
