@@ -18,6 +18,9 @@ void AddRolloutCommand(CLI::App& root) {
   cmd->add_option("--size", opts->image_size, "image size, px (square)")->capture_default_str();
   cmd->add_option("--steps", opts->steps, "control steps at 20 Hz")->capture_default_str();
   cmd->add_option("--out", opts->out_dir, "output directory")->capture_default_str();
+  cmd->add_option("--integrator", opts->integrator, "implicit | Euler")->capture_default_str();
+  cmd->add_flag("--save-xml", opts->save_xml, "also write the composed MJCF to <out>/scene.xml");
+  cmd->add_flag("!--no-video", opts->write_video, "skip the MP4");
   cmd->callback([opts, arena] {
     opts->arena = sim::ParseArena(*arena);
     const sim::DemoRolloutResult r = sim::RunDemoRollout(*opts);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.h"
 #include "core/image_io.h"
@@ -98,9 +99,15 @@ DemoRolloutResult RunDemoRollout(const DemoRolloutOptions& options) {
   SceneXmlOptions so;
   so.arena = options.arena;
   so.offscreen_width = so.offscreen_height = options.image_size;
-  auto model = Model::FromXmlString(
-      ComposeSceneXml(so, {DemoCubeFragment(cube[0], cube[1], cube[2])}),
-      "demo scene (" + ArenaName(options.arena) + ")");
+  so.integrator = options.integrator;
+  const std::string xml = ComposeSceneXml(so, {DemoCubeFragment(cube[0], cube[1], cube[2])});
+  if (options.save_xml) {
+    const std::string path = options.out_dir + "/scene.xml";
+    std::ofstream out(path);
+    out << xml;
+    FS_CHECK(out.good(), path, ": cannot write the scene XML");
+  }
+  auto model = Model::FromXmlString(xml, "demo scene (" + ArenaName(options.arena) + ")");
   EnvOptions eo;
   eo.image_width = eo.image_height = options.image_size;
   Env env(model, eo);

@@ -15,10 +15,12 @@ namespace foresight::sim {
 struct DemoRolloutOptions {
   Arena arena = Arena::kTabletop;
   int image_size = 224;      // px, square, both cameras
-  int steps = 160;           // control steps (20 Hz); the script repeats its last phase
+  int steps = 170;           // control steps (20 Hz); the script holds its last phase
   std::string out_dir = "out/rollout";
   int sheet_frames = 8;      // frames in the contact sheet
   bool write_video = true;   // MP4 through an ffmpeg pipe (skipped with a warning if missing)
+  std::string integrator = "implicit";  // SceneXmlOptions::integrator
+  bool save_xml = false;     // also write the composed MJCF as scene.xml
 };
 
 struct DemoRolloutResult {

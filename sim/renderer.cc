@@ -40,7 +40,7 @@ Renderer::Renderer(const Model& model, RenderOptions options)
   mjModel sized = *model.raw();
   sized.vis.global.offwidth = options_.width;
   sized.vis.global.offheight = options_.height;
-  sized.vis.quality.offsamples = 0;
+  sized.vis.quality.offsamples = options_.offscreen_samples;
   sized.vis.quality.shadowsize = 0;
   mjr_makeContext(&sized, &context_, mjFONTSCALE_50);
   if (options_.offscreen_fbo) {

@@ -31,6 +31,8 @@ struct RenderOptions {
   RenderBackendKind backend = RenderBackendKind::kOsMesa;
   // Draw into MuJoCo's offscreen FBO (true) or the backend's default framebuffer (false).
   bool offscreen_fbo = true;
+  // MSAA samples of the offscreen FBO. 0 (default): aliased but ~2x cheaper on llvmpipe.
+  int offscreen_samples = 0;
   int max_geoms = 4000;  // mjvScene capacity
 };
 

@@ -167,12 +167,15 @@ std::string ComposeSceneXml(const SceneXmlOptions& options,
   FS_CHECK(options.offscreen_width > 0 && options.offscreen_height > 0,
            "ComposeSceneXml: offscreen size must be positive, got ", options.offscreen_width,
            "x", options.offscreen_height);
+  FS_CHECK(options.integrator == "implicit" || options.integrator == "Euler",
+           "ComposeSceneXml: integrator must be \"implicit\" or \"Euler\", got \"",
+           options.integrator, "\"");
   const ArenaInfo info = GetArenaInfo(options.arena);
   const RobotXml robot = MakeRobotXml(info.robot_base_pos, info.robot_on_mount);
   std::ostringstream os;
   os << "<mujoco model=\"foresight_" << ArenaName(options.arena) << "\">\n"
      << "  <compiler autolimits=\"true\" angle=\"radian\"/>\n"
-     << "  <option timestep=\"0.002\" integrator=\"implicit\"/>\n"
+     << "  <option timestep=\"0.002\" integrator=\"" << options.integrator << "\"/>\n"
      << "  <size njmax=\"2000\" nconmax=\"500\" nstack=\"1000000\"/>\n"
      << "  <visual>\n"
      << "    <global offwidth=\"" << options.offscreen_width << "\" offheight=\""

@@ -60,6 +60,10 @@ struct SceneXmlOptions {
   Arena arena = Arena::kTabletop;
   int offscreen_width = 224;   // <global offwidth>: must be >= every rendered image
   int offscreen_height = 224;  // <global offheight>
+  // <option integrator>: "implicit" (default) or "Euler" (robosuite's MuJoCo default; MuJoCo
+  // integrates joint damping implicitly in Euler too). Euler is ~1.8x cheaper per step at
+  // nv ~45 (results/perf/sim.md). MuJoCo 2.2 has no "implicitfast".
+  std::string integrator = "implicit";
 };
 
 // Returns the complete MJCF text: compiler/option settings, the arena, the robot with its

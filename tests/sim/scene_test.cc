@@ -98,6 +98,15 @@ TEST_F(SceneTest, CompilerAndOptionSettings) {
   EXPECT_NEAR(arm_mass, 18.0, 2.0);  // Franka Panda arm + hand: ~18 kg
 }
 
+TEST_F(SceneTest, IntegratorOption) {
+  SceneXmlOptions o;
+  o.integrator = "Euler";
+  EXPECT_EQ(Model::FromXmlString(ComposeSceneXml(o, {}), "euler")->raw()->opt.integrator,
+            mjINT_EULER);
+  o.integrator = "implicitfast";
+  EXPECT_THROW(ComposeSceneXml(o, {}), Error);
+}
+
 // Fragments land in their sections; object freejoints do not inherit the arm's joint defaults.
 TEST_F(SceneTest, FragmentsAreInsertedAndObjectsUnaffectedByArmDefaults) {
   XmlFragment f;
