@@ -180,7 +180,7 @@ std::string ComposeSceneXml(const SceneXmlOptions& options,
      << "  <visual>\n"
      << "    <global offwidth=\"" << options.offscreen_width << "\" offheight=\""
      << options.offscreen_height << "\"/>\n"
-     << "    <quality shadowsize=\"0\" offsamples=\"0\"/>\n"
+     << "    <quality shadowsize=\"0\" offsamples=\"0\" numslices=\"16\" numstacks=\"8\" numquads=\"1\"/>\n"
      << "    <headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.3 0.3 0.3\""
         " specular=\"0.05 0.05 0.05\"/>\n"
      << "    <map znear=\"0.005\" zfar=\"30\"/>\n"
