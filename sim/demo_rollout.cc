@@ -80,7 +80,8 @@ Action DemoScriptAction(int t, const Observation& obs, const std::array<double, 
   Action a{};
   // Proportional command: a unit action asks for 5 cm, so gain 1/0.05 per metre, times 0.6
   // to stay below saturation near the goal.
-  for (int i = 0; i < 3; ++i) a[i] = std::clamp((target[i] - obs.proprio[i]) / 0.05 * 0.6, -1.0, 1.0);
+  for (int i = 0; i < 3; ++i)
+    a[i] = std::clamp((target[i] - obs.proprio[i]) / 0.05 * 0.6, -1.0, 1.0);
   a[6] = phase->gripper;
   if (t < kPhases[0].steps) a = NoOpAction();
   return a;
@@ -89,8 +90,8 @@ Action DemoScriptAction(int t, const Observation& obs, const std::array<double, 
 DemoRolloutResult RunDemoRollout(const DemoRolloutOptions& options) {
   FS_CHECK(options.image_size >= 16 && options.image_size <= 1024,
            "rollout: --size must be in [16, 1024], got ", options.image_size);
-  FS_CHECK(options.steps >= 1 && options.steps <= 10000, "rollout: --steps must be in [1, 10000], got ",
-           options.steps);
+  FS_CHECK(options.steps >= 1 && options.steps <= 10000,
+           "rollout: --steps must be in [1, 10000], got ", options.steps);
   std::filesystem::create_directories(options.out_dir);
 
   const ArenaInfo info = GetArenaInfo(options.arena);
@@ -118,10 +119,10 @@ DemoRolloutResult RunDemoRollout(const DemoRolloutOptions& options) {
   if (options.write_video) {
     if (HaveFfmpeg()) {
       result.video_path = options.out_dir + "/rollout.mp4";
-      const std::string cmd = StrCat(
-          "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s ", 2 * options.image_size, "x",
-          options.image_size, " -r 20 -i - -an -pix_fmt yuv420p -vcodec libx264 -crf 20 '",
-          result.video_path, "'");
+      const std::string cmd = StrCat("ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgb24 -s ",
+                                     2 * options.image_size, "x", options.image_size,
+                                     " -r 20 -i - -an -pix_fmt yuv420p -vcodec libx264 -crf 20 '",
+                                     result.video_path, "'");
       video = popen(cmd.c_str(), "w");
       if (video == nullptr) {
         std::fprintf(stderr, "foresight: warning: cannot start ffmpeg; skipping the video\n");

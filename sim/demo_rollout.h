@@ -14,18 +14,18 @@ namespace foresight::sim {
 
 struct DemoRolloutOptions {
   Arena arena = Arena::kTabletop;
-  int image_size = 224;      // px, square, both cameras
-  int steps = 170;           // control steps (20 Hz); the script holds its last phase
+  int image_size = 224;  // px, square, both cameras
+  int steps = 170;       // control steps (20 Hz); the script holds its last phase
   std::string out_dir = "out/rollout";
-  int sheet_frames = 8;      // frames in the contact sheet
-  bool write_video = true;   // MP4 through an ffmpeg pipe (skipped with a warning if missing)
+  int sheet_frames = 8;     // frames in the contact sheet
+  bool write_video = true;  // MP4 through an ffmpeg pipe (skipped with a warning if missing)
   std::string integrator = "implicit";  // SceneXmlOptions::integrator
-  bool save_xml = false;     // also write the composed MJCF as scene.xml
+  bool save_xml = false;                // also write the composed MJCF as scene.xml
 };
 
 struct DemoRolloutResult {
   int steps_run = 0;
-  bool ok = true;                  // false if physics failed (reason below)
+  bool ok = true;  // false if physics failed (reason below)
   std::string failure_reason;
   double cube_lift_m = 0;          // highest cube bottom height above its start, m
   std::string contact_sheet_path;  // PNG: rows of [agentview | wrist]

@@ -20,8 +20,8 @@ bool AllFinite(const mjtNum* v, int n) {
 
 void CopyIn(const std::vector<double>& src, mjtNum* dst, int n, const char* field,
             const std::string& model_name) {
-  FS_CHECK(static_cast<int>(src.size()) == n, model_name, ": SimState.", field, " has ",
-           src.size(), " values, the model needs ", n);
+  FS_CHECK(static_cast<int>(src.size()) == n, model_name, ": SimState.", field, " has ", src.size(),
+           " values, the model needs ", n);
   for (int i = 0; i < n; ++i) dst[i] = src[i];
 }
 
@@ -160,8 +160,8 @@ std::string Env::CheckHealth() const {
   for (int i = 0; i < mjNWARNING; ++i) {
     if (i == mjWARN_VGEOMFULL) continue;
     if (data_->warning[i].number > 0) {
-      return StrCat("MuJoCo warning: ", mju_warningText(i, data_->warning[i].lastinfo),
-                    " (time ", data_->time, " s)");
+      return StrCat("MuJoCo warning: ", mju_warningText(i, data_->warning[i].lastinfo), " (time ",
+                    data_->time, " s)");
     }
   }
   if (!AllFinite(data_->qpos, m->nq)) return StrCat("non-finite qpos at time ", data_->time);

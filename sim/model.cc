@@ -28,15 +28,15 @@ std::shared_ptr<const Model> Model::FromXmlString(const std::string& xml,
   auto vfs = std::make_unique<mjVFS>();
   mj_defaultVFS(vfs.get());
   const char* kVfsName = "foresight_scene.xml";
-  FS_CHECK(mj_makeEmptyFileVFS(vfs.get(), kVfsName, static_cast<int>(xml.size())) == 0,
-           source_name, ": cannot create the in-memory MJCF file");
+  FS_CHECK(mj_makeEmptyFileVFS(vfs.get(), kVfsName, static_cast<int>(xml.size())) == 0, source_name,
+           ": cannot create the in-memory MJCF file");
   const int index = mj_findFileVFS(vfs.get(), kVfsName);
   std::memcpy(vfs->filedata[index], xml.data(), xml.size());
   char error[kErrorLen] = "";
   mjModel* m = mj_loadXML(kVfsName, vfs.get(), error, kErrorLen);
   mj_deleteVFS(vfs.get());
-  FS_CHECK(m != nullptr, source_name, ": MuJoCo could not load the MJCF: ",
-           TrimTrailingNewlines(error));
+  FS_CHECK(m != nullptr, source_name,
+           ": MuJoCo could not load the MJCF: ", TrimTrailingNewlines(error));
   return std::shared_ptr<const Model>(new Model(m, source_name));
 }
 
@@ -45,8 +45,7 @@ std::shared_ptr<const Model> Model::FromFile(const std::string& path) {
   FS_CHECK(std::ifstream(path).good(), path, ": MJCF file not found or unreadable");
   char error[kErrorLen] = "";
   mjModel* m = mj_loadXML(path.c_str(), nullptr, error, kErrorLen);
-  FS_CHECK(m != nullptr, path, ": MuJoCo could not load the MJCF: ",
-           TrimTrailingNewlines(error));
+  FS_CHECK(m != nullptr, path, ": MuJoCo could not load the MJCF: ", TrimTrailingNewlines(error));
   return std::shared_ptr<const Model>(new Model(m, path));
 }
 
@@ -81,8 +80,7 @@ int Model::Id(mjtObj type, const std::string& name) const {
 
 int Model::RequireId(mjtObj type, const std::string& name) const {
   const int id = Id(type, name);
-  FS_CHECK(id >= 0, source_name_, ": the model has no ", mju_type2Str(type), " named '", name,
-           "'");
+  FS_CHECK(id >= 0, source_name_, ": the model has no ", mju_type2Str(type), " named '", name, "'");
   return id;
 }
 

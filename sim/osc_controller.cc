@@ -48,8 +48,8 @@ void OscController::SetGoal(const mjData* d, const Action& action) {
   const mjtNum* p = d->site_xpos + 3 * site;
   goal_pos_ = Vec3(p[0], p[1], p[2]) +
               config_.pos_scale_m * Vec3(Clip1(action[0]), Clip1(action[1]), Clip1(action[2]));
-  const Vec3 rot = config_.rot_scale_rad *
-                   Vec3(Clip1(action[3]), Clip1(action[4]), Clip1(action[5]));
+  const Vec3 rot =
+      config_.rot_scale_rad * Vec3(Clip1(action[3]), Clip1(action[4]), Clip1(action[5]));
   const double angle = rot.norm();
   Mat3 delta = Mat3::Identity();
   if (angle > 1e-12) delta = Eigen::AngleAxisd(angle, rot / angle).toRotationMatrix();
@@ -92,9 +92,9 @@ void OscController::ComputeAndApply(mjData* d, double gripper_action, Controller
   const Vec3 pos(p[0], p[1], p[2]);
   const Mat3 rot = SiteRotation(d, site);
   const Vec3 pos_err = goal_pos_ - pos;
-  const Vec3 ori_err = 0.5 * (rot.col(0).cross(goal_rot_.col(0)) +
-                              rot.col(1).cross(goal_rot_.col(1)) +
-                              rot.col(2).cross(goal_rot_.col(2)));
+  const Vec3 ori_err =
+      0.5 * (rot.col(0).cross(goal_rot_.col(0)) + rot.col(1).cross(goal_rot_.col(1)) +
+             rot.col(2).cross(goal_rot_.col(2)));
   const Vec3 vel = jp * qd;
   const Vec3 ang_vel = jr * qd;
 
@@ -103,8 +103,8 @@ void OscController::ComputeAndApply(mjData* d, double gripper_action, Controller
   const Vec3 torque = config_.kp * ori_err - kd * ang_vel;
 
   const Mat7 mass_inv = mass.llt().solve(Mat7::Identity());
-  const Eigen::Matrix<double, 6, 6> lambda_full = PseudoInverse<Eigen::Matrix<double, 6, 6>>(
-      j * mass_inv * j.transpose());
+  const Eigen::Matrix<double, 6, 6> lambda_full =
+      PseudoInverse<Eigen::Matrix<double, 6, 6>>(j * mass_inv * j.transpose());
   const Mat3 lambda_pos = PseudoInverse<Mat3>(jp * mass_inv * jp.transpose());
   const Mat3 lambda_ori = PseudoInverse<Mat3>(jr * mass_inv * jr.transpose());
 

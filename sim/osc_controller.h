@@ -27,12 +27,12 @@ namespace foresight::sim {
 
 // Controller gains and scales (defaults = robosuite osc_pose.json as used by LIBERO).
 struct OscConfig {
-  double kp = 150.0;               // task-space stiffness, 1/s^2 (same for pos and ori)
-  double damping_ratio = 1.0;      // kd = 2 sqrt(kp) * damping_ratio
-  double pos_scale_m = 0.05;       // |action| = 1 -> 5 cm position delta per control step
-  double rot_scale_rad = 0.5;      // |action| = 1 -> 0.5 rad rotation delta per control step
-  double null_kp = 10.0;           // posture stiffness in the null space, 1/s^2
-  double gripper_speed = 0.01;     // normalised gripper command change per substep
+  double kp = 150.0;            // task-space stiffness, 1/s^2 (same for pos and ori)
+  double damping_ratio = 1.0;   // kd = 2 sqrt(kp) * damping_ratio
+  double pos_scale_m = 0.05;    // |action| = 1 -> 5 cm position delta per control step
+  double rot_scale_rad = 0.5;   // |action| = 1 -> 0.5 rad rotation delta per control step
+  double null_kp = 10.0;        // posture stiffness in the null space, 1/s^2
+  double gripper_speed = 0.01;  // normalised gripper command change per substep
 };
 
 // Controller state that must be saved with the physics state to resume a rollout exactly.

@@ -28,8 +28,7 @@ class RenderBackend {
 
 // Creates a context whose default framebuffer is at least width x height pixels, and makes it
 // current on the calling thread. Throws Error when the backend is unavailable.
-std::unique_ptr<RenderBackend> CreateRenderBackend(RenderBackendKind kind, int width,
-                                                   int height);
+std::unique_ptr<RenderBackend> CreateRenderBackend(RenderBackendKind kind, int width, int height);
 
 }  // namespace foresight::sim
 

@@ -40,11 +40,11 @@ class OsMesaBackend final : public RenderBackend {
 
 }  // namespace
 
-std::unique_ptr<RenderBackend> CreateRenderBackend(RenderBackendKind kind, int width,
-                                                   int height) {
+std::unique_ptr<RenderBackend> CreateRenderBackend(RenderBackendKind kind, int width, int height) {
   FS_CHECK(width > 0 && height > 0, "render backend: bad size ", width, "x", height);
   switch (kind) {
-    case RenderBackendKind::kOsMesa: return std::make_unique<OsMesaBackend>(width, height);
+    case RenderBackendKind::kOsMesa:
+      return std::make_unique<OsMesaBackend>(width, height);
   }
   throw Error("render backend: unknown kind");
 }

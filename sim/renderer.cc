@@ -18,8 +18,7 @@ std::mutex& ContextMutex() {
 
 }  // namespace
 
-Renderer::Renderer(const Model& model, RenderOptions options)
-    : model_(&model), options_(options) {
+Renderer::Renderer(const Model& model, RenderOptions options) : model_(&model), options_(options) {
   InstallMujocoHandlers();
   FS_CHECK(options_.width > 0 && options_.height > 0 && options_.width <= 4096 &&
                options_.height <= 4096,
@@ -66,8 +65,8 @@ Renderer::~Renderer() {
 
 void Renderer::Render(const mjData* d, int camera_id, ImageU8* out) {
   const mjModel* m = model_->raw();
-  FS_CHECK(camera_id >= 0 && camera_id < m->ncam, model_->source_name(), ": camera id ",
-           camera_id, " out of range (model has ", m->ncam, " cameras)");
+  FS_CHECK(camera_id >= 0 && camera_id < m->ncam, model_->source_name(), ": camera id ", camera_id,
+           " out of range (model has ", m->ncam, " cameras)");
   backend_->MakeCurrent();
   camera_.type = mjCAMERA_FIXED;
   camera_.fixedcamid = camera_id;

@@ -147,9 +147,8 @@ RobotXml MakeRobotXml(const std::array<double, 3>& base_pos, bool with_mount) {
   if (with_mount && base_pos[2] > 0.02) {
     // Static pedestal (robosuite's RethinkMount stand-in); part of the world body.
     const double h = base_pos[2];
-    wb << "    <geom name=\"robot0/mount\" type=\"cylinder\" size=\"0.09 " << h / 2
-       << "\" pos=\"" << base_pos[0] << " " << base_pos[1] << " " << h / 2
-       << "\" rgba=\"0.18 0.18 0.2 1\"/>\n";
+    wb << "    <geom name=\"robot0/mount\" type=\"cylinder\" size=\"0.09 " << h / 2 << "\" pos=\""
+       << base_pos[0] << " " << base_pos[1] << " " << h / 2 << "\" rgba=\"0.18 0.18 0.2 1\"/>\n";
     wb << "    <geom name=\"robot0/mount_foot\" type=\"cylinder\" size=\"0.16 0.02\" pos=\""
        << base_pos[0] << " " << base_pos[1] << " 0.02\" rgba=\"0.18 0.18 0.2 1\"/>\n";
   }

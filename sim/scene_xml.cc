@@ -19,11 +19,16 @@ Arena ParseArena(const std::string& name) {
 
 std::string ArenaName(Arena arena) {
   switch (arena) {
-    case Arena::kTabletop: return "tabletop";
-    case Arena::kKitchen: return "kitchen";
-    case Arena::kFloor: return "floor";
-    case Arena::kLivingRoom: return "living_room";
-    case Arena::kStudy: return "study";
+    case Arena::kTabletop:
+      return "tabletop";
+    case Arena::kKitchen:
+      return "kitchen";
+    case Arena::kFloor:
+      return "floor";
+    case Arena::kLivingRoom:
+      return "living_room";
+    case Arena::kStudy:
+      return "study";
   }
   return "unknown";
 }
@@ -90,17 +95,17 @@ struct ArenaLook {
 ArenaLook LookOf(Arena arena) {
   switch (arena) {
     case Arena::kTabletop:
-      return {"0.42 0.42 0.44", "0.36 0.36 0.38", 10, "0.66 0.58 0.47", "0.35 0.3 0.25",
-              "0.78 0.78 0.8"};
+      return {"0.42 0.42 0.44", "0.36 0.36 0.38", 10,
+              "0.66 0.58 0.47", "0.35 0.3 0.25",  "0.78 0.78 0.8"};
     case Arena::kKitchen:
-      return {"0.8 0.8 0.78", "0.45 0.52 0.6", 14, "0.82 0.82 0.8", "0.6 0.6 0.62",
-              "0.93 0.86 0.72"};
+      return {"0.8 0.8 0.78",  "0.45 0.52 0.6", 14,
+              "0.82 0.82 0.8", "0.6 0.6 0.62",  "0.93 0.86 0.72"};
     case Arena::kLivingRoom:
-      return {"0.56 0.33 0.28", "0.5 0.3 0.25", 20, "0.36 0.23 0.14", "0.25 0.16 0.1",
-              "0.7 0.8 0.88"};
+      return {"0.56 0.33 0.28", "0.5 0.3 0.25",  20,
+              "0.36 0.23 0.14", "0.25 0.16 0.1", "0.7 0.8 0.88"};
     case Arena::kStudy:
-      return {"0.45 0.5 0.42", "0.4 0.45 0.38", 16, "0.78 0.62 0.42", "0.45 0.33 0.2",
-              "0.86 0.84 0.74"};
+      return {"0.45 0.5 0.42",  "0.4 0.45 0.38", 16,
+              "0.78 0.62 0.42", "0.45 0.33 0.2", "0.86 0.84 0.74"};
     case Arena::kFloor:
       return {"0.62 0.46 0.3", "0.55 0.4 0.26", 12, "0 0 0", "0 0 0", "0.8 0.8 0.78"};
   }
@@ -165,8 +170,8 @@ void AppendArenaWorld(Arena arena, const ArenaInfo& info, std::ostringstream& os
 std::string ComposeSceneXml(const SceneXmlOptions& options,
                             const std::vector<XmlFragment>& fragments) {
   FS_CHECK(options.offscreen_width > 0 && options.offscreen_height > 0,
-           "ComposeSceneXml: offscreen size must be positive, got ", options.offscreen_width,
-           "x", options.offscreen_height);
+           "ComposeSceneXml: offscreen size must be positive, got ", options.offscreen_width, "x",
+           options.offscreen_height);
   FS_CHECK(options.integrator == "implicit" || options.integrator == "Euler",
            "ComposeSceneXml: integrator must be \"implicit\" or \"Euler\", got \"",
            options.integrator, "\"");
@@ -180,7 +185,8 @@ std::string ComposeSceneXml(const SceneXmlOptions& options,
      << "  <visual>\n"
      << "    <global offwidth=\"" << options.offscreen_width << "\" offheight=\""
      << options.offscreen_height << "\"/>\n"
-     << "    <quality shadowsize=\"0\" offsamples=\"0\" numslices=\"16\" numstacks=\"8\" numquads=\"1\"/>\n"
+     << "    <quality shadowsize=\"0\" offsamples=\"0\" numslices=\"16\" numstacks=\"8\" "
+        "numquads=\"1\"/>\n"
      << "    <headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.3 0.3 0.3\""
         " specular=\"0.05 0.05 0.05\"/>\n"
      << "    <map znear=\"0.005\" zfar=\"30\"/>\n"

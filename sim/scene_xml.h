@@ -25,23 +25,23 @@ std::string ArenaName(Arena arena);
 
 // Fixed facts of an arena: where the robot stands, where the support surface is.
 struct ArenaInfo {
-  std::array<double, 3> robot_base_pos;  // world position of the arm's base, m
-  double support_top_z;                  // table top (or floor) height, m
+  std::array<double, 3> robot_base_pos;    // world position of the arm's base, m
+  double support_top_z;                    // table top (or floor) height, m
   std::array<double, 2> workspace_offset;  // xy added to table-frame region coordinates, m
-  std::array<double, 3> agentview_pos;   // camera position, world, m
-  std::array<double, 4> agentview_quat;  // camera orientation, wxyz
+  std::array<double, 3> agentview_pos;     // camera position, world, m
+  std::array<double, 4> agentview_quat;    // camera orientation, wxyz
   // Extensions (sim helper): the support table, if any. The table is a static body named
   // kTableBody whose top surface is at support_top_z, centred at table_center_xy.
   bool has_table = true;
-  std::array<double, 3> table_size{};      // full extents x, y, thickness, m
+  std::array<double, 3> table_size{};       // full extents x, y, thickness, m
   std::array<double, 2> table_center_xy{};  // world xy of the table centre, m
   bool robot_on_mount = true;               // a pedestal is drawn under the base
 };
 
 // Names of arena elements other code may look up.
-inline constexpr const char* kTableBody = "table";       // static body (absent on kFloor)
-inline constexpr const char* kTableTopGeom = "table/top";  // the collision box of the top
-inline constexpr const char* kFloorGeom = "floor";         // the ground plane (z = 0)
+inline constexpr const char* kTableBody = "table";            // static body (absent on kFloor)
+inline constexpr const char* kTableTopGeom = "table/top";     // the collision box of the top
+inline constexpr const char* kFloorGeom = "floor";            // the ground plane (z = 0)
 inline constexpr const char* kAgentviewCamera = "agentview";  // fixed camera, fovy 45
 ArenaInfo GetArenaInfo(Arena arena);
 

@@ -21,8 +21,8 @@ struct SimState {
   ControllerState controller;
 
   bool operator==(const SimState& o) const {
-    return time == o.time && qpos == o.qpos && qvel == o.qvel && act == o.act &&
-           ctrl == o.ctrl && qacc_warmstart == o.qacc_warmstart && controller == o.controller;
+    return time == o.time && qpos == o.qpos && qvel == o.qvel && act == o.act && ctrl == o.ctrl &&
+           qacc_warmstart == o.qacc_warmstart && controller == o.controller;
   }
   bool operator!=(const SimState& o) const { return !(*this == o); }
 };

@@ -23,7 +23,8 @@ std::shared_ptr<const Model> MakeBenchModel(const std::string& integrator) {
     for (int i = 0; i < 5; ++i) {
       XmlFragment f;
       f.worldbody = "<body name=\"box" + std::to_string(i) + "\" pos=\"" +
-                    std::to_string(0.05 + 0.06 * i) + " 0.2 0.9\"><freejoint/>"
+                    std::to_string(0.05 + 0.06 * i) +
+                    " 0.2 0.9\"><freejoint/>"
                     "<geom type=\"box\" size=\"0.025 0.025 0.03\" pos=\"0 0 0.03\"/></body>";
       frags.push_back(f);
     }
@@ -41,8 +42,8 @@ std::shared_ptr<const Model> BenchModel() {
 // A smooth arm motion with periodic gripper toggles, so contacts and the OSC are exercised.
 Action Wiggle(int t) {
   const double s = std::sin(0.15 * t), c = std::cos(0.11 * t);
-  return {0.5 * s, 0.5 * c, 0.3 * std::sin(0.07 * t), 0.2 * c, 0.0, 0.2 * s,
-          (t / 20) % 2 ? 1.0 : -1.0};
+  return {0.5 * s, 0.5 * c, 0.3 * std::sin(0.07 * t), 0.2 * c,
+          0.0,     0.2 * s, (t / 20) % 2 ? 1.0 : -1.0};
 }
 
 EnvOptions Sized(int px) {
@@ -91,8 +92,8 @@ void BM_Render(benchmark::State& state) {
   ro.offscreen_samples = static_cast<int>(state.range(2));
   ro.offscreen_fbo = state.range(3) != 0;
   Renderer renderer(*model, ro);
-  const int cam = state.range(1) == 0 ? model->robot().agentview_camera
-                                      : model->robot().eye_in_hand_camera;
+  const int cam =
+      state.range(1) == 0 ? model->robot().agentview_camera : model->robot().eye_in_hand_camera;
   ImageU8 image;
   for (auto _ : state) {
     renderer.Render(env.data(), cam, &image);

@@ -30,8 +30,13 @@ Eigen::Matrix3d GripRot(const Env& env) {
 // a = (target - p) / 0.05 makes the OSC goal equal the target exactly (|a| <= 1).
 Action TowardTarget(const Env& env, const Eigen::Vector3d& target) {
   const Eigen::Vector3d a = (target - GripPos(env)) / 0.05;
-  return {std::clamp(a.x(), -1.0, 1.0), std::clamp(a.y(), -1.0, 1.0),
-          std::clamp(a.z(), -1.0, 1.0), 0, 0, 0, -1};
+  return {std::clamp(a.x(), -1.0, 1.0),
+          std::clamp(a.y(), -1.0, 1.0),
+          std::clamp(a.z(), -1.0, 1.0),
+          0,
+          0,
+          0,
+          -1};
 }
 
 // Tolerances: within 2 mm after 1 s (20 steps) and for the rest of the 2 s; overshoot below

@@ -22,7 +22,7 @@ TEST_F(GripperTest, CommandIntegratesAtQuarterPerStep) {
   }
   ASSERT_TRUE(env.Step(Grip(1)).ok);
   EXPECT_DOUBLE_EQ(env.controller_state().gripper_command, 1.0);  // clipped
-  ASSERT_TRUE(env.Step(Grip(0)).ok);  // zero: no change
+  ASSERT_TRUE(env.Step(Grip(0)).ok);                              // zero: no change
   EXPECT_DOUBLE_EQ(env.controller_state().gripper_command, 1.0);
 }
 

@@ -12,8 +12,8 @@
 namespace foresight::sim {
 namespace {
 
-using testing::SimTest;
 using ::testing::HasSubstr;
+using testing::SimTest;
 
 class ModelTest : public SimTest {};
 
@@ -53,9 +53,10 @@ TEST_F(ModelTest, InvalidXmlStringNamesSourceAndMujocosMessage) {
 
 TEST_F(ModelTest, SceneWithoutRobotIsRejected) {
   const std::string msg = ErrorOf([] {
-    Model::FromXmlString("<mujoco><worldbody><geom type=\"plane\" size=\"1 1 1\"/>"
-                         "</worldbody></mujoco>",
-                         "bare");
+    Model::FromXmlString(
+        "<mujoco><worldbody><geom type=\"plane\" size=\"1 1 1\"/>"
+        "</worldbody></mujoco>",
+        "bare");
   });
   EXPECT_THAT(msg, HasSubstr("bare"));
   EXPECT_THAT(msg, HasSubstr("robot0/joint1"));

@@ -22,9 +22,7 @@ constexpr int kSize = 128;
 
 class RenderTest : public SimTest {
  protected:
-  static void SetUpTestSuite() {
-    model_ = Scene();
-  }
+  static void SetUpTestSuite() { model_ = Scene(); }
   static std::shared_ptr<const Model> model_;
 };
 std::shared_ptr<const Model> RenderTest::model_;
@@ -104,10 +102,10 @@ TEST_F(RenderTest, ArmVisibleWhereAgentviewProjectionPutsIt) {
     const ImageU8 b = without.Observe(true).agentview;
     const mjModel* m = model_->raw();
     const int cam = model_->robot().agentview_camera;
-    const auto hand_px = Project(m, with.data(), cam,
-                                 with.data()->xpos + 3 * model_->robot().hand_body, kSize);
-    EXPECT_GT(PatchDiff(a, b, hand_px, 2), 40.0) << "hand at px " << hand_px[0] << ","
-                                                 << hand_px[1];
+    const auto hand_px =
+        Project(m, with.data(), cam, with.data()->xpos + 3 * model_->robot().hand_body, kSize);
+    EXPECT_GT(PatchDiff(a, b, hand_px, 2), 40.0)
+        << "hand at px " << hand_px[0] << "," << hand_px[1];
     // Unmirrored: the arm swung toward +y (robot's left) appears right of centre.
     if (yaw > 0) {
       EXPECT_GT(hand_px[0], kSize / 2 + 5);

@@ -42,8 +42,8 @@ TEST_F(SceneTest, ArenaFactsMatchTheSpec) {
 // Every arena compiles, the table top is where ArenaInfo says, and the start pose puts the grip
 // site where LIBERO's robot has it (0.4515 m in front of and 0.2613 m above the base).
 TEST_F(SceneTest, EveryArenaCompilesWithRobotAtSpecPose) {
-  for (Arena arena : {Arena::kTabletop, Arena::kKitchen, Arena::kFloor, Arena::kLivingRoom,
-                      Arena::kStudy}) {
+  for (Arena arena :
+       {Arena::kTabletop, Arena::kKitchen, Arena::kFloor, Arena::kLivingRoom, Arena::kStudy}) {
     SCOPED_TRACE(ArenaName(arena));
     auto model = Scene(arena);
     const ArenaInfo info = GetArenaInfo(arena);
