@@ -9,3 +9,7 @@ foresight_add_test(assets_physics_test
   SOURCES asset_physics_test.cc
   LIBS foresight_asset_test_scene
   LABELS slow)
+foresight_add_test(assets_render_test
+  SOURCES asset_render_test.cc
+  LIBS PkgConfig::OSMESA foresight_asset_test_scene
+  LABELS slow)
