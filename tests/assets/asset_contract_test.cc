@@ -251,6 +251,64 @@ TEST_P(EachCategory, CompilesAloneAndKeepsNamingContract) {
   }
 }
 
+// Footprint radius about the origin and top height of every visible or colliding geom, from
+// the compiled model (box corners, cylinder rims, mesh vertices).
+void MeasureExtent(const mjModel* m, const mjData* d, double* radius, double* top,
+                   double* bottom) {
+  *radius = 0;
+  *top = -1e9;
+  *bottom = 1e9;
+  auto add = [&](const double* local, int g) {
+    double world[3];
+    mju_mulMatVec(world, d->geom_xmat + 9 * g, local, 3, 3);
+    for (int k = 0; k < 3; ++k) world[k] += d->geom_xpos[3 * g + k];
+    *radius = std::max(*radius, std::hypot(world[0], world[1]));
+    *top = std::max(*top, world[2]);
+    *bottom = std::min(*bottom, world[2]);
+  };
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] == 0) continue;
+    const double* s = m->geom_size + 3 * g;
+    if (m->geom_type[g] == mjGEOM_BOX) {
+      for (int c = 0; c < 8; ++c) {
+        const double p[3] = {(c & 1 ? 1 : -1) * s[0], (c & 2 ? 1 : -1) * s[1],
+                             (c & 4 ? 1 : -1) * s[2]};
+        add(p, g);
+      }
+    } else if (m->geom_type[g] == mjGEOM_CYLINDER) {
+      for (int a = 0; a < 32; ++a) {
+        for (double z : {-s[1], s[1]}) {
+          const double p[3] = {s[0] * std::cos(a * M_PI / 16), s[0] * std::sin(a * M_PI / 16), z};
+          add(p, g);
+        }
+      }
+    } else if (m->geom_type[g] == mjGEOM_MESH) {
+      const int mesh = m->geom_dataid[g];
+      for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+        const float* f = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
+        const double p[3] = {f[0], f[1], f[2]};
+        add(p, g);
+      }
+    }
+  }
+}
+
+TEST_P(EachCategory, RegistryExtentsMatchGeometry) {
+  const std::string c = GetParam();
+  const AssetInfo& info = GetAssetInfo(c);
+  ModelPtr m = CompileAlone(c, "x");
+  ASSERT_TRUE(m);
+  mjData* d = mj_makeData(m.get());
+  mj_forward(m.get(), d);
+  double radius, top, bottom;
+  MeasureExtent(m.get(), d, &radius, &top, &bottom);
+  mj_deleteData(d);
+  EXPECT_NEAR(bottom, -info.bottom_offset_m, 0.001) << c << ": origin is not at the bottom";
+  EXPECT_NEAR(top, info.height_m, 0.004) << c;
+  EXPECT_LE(radius, info.horizontal_radius_m + 0.002) << c;
+  EXPECT_GE(radius, info.horizontal_radius_m - 0.012) << c;
+}
+
 INSTANTIATE_TEST_SUITE_P(All, EachCategory, ::testing::ValuesIn(AssetCategories()),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 

@@ -206,6 +206,8 @@ const Placement kPlacements[] = {
      "", 0},
     {"flat_stove", {{0, 0, 0}, 0}, "moka_pot", {0.15, 0, 0.04}, "cook_region", false, "", 0},
     {"wine_rack", {{0, 0, 0}, 0}, "wine_bottle", {0, -0.08, 0.225}, "top_region", false, "", 0},
+    {"wine_rack", {{0, 0, 0}, 3.14159}, "wine_bottle", {0.009, 0.072, 0.235}, "top_region", false,
+     "", 0},
     {"microwave", {{0, 0, 0}, 0}, "white_yellow_mug", {0, 0.01, 0.025}, "heating_region", true,
      "door", -1.8},
     {"microwave", {{0, 0, 0}, 0}, "porcelain_mug", {0, 0.01, 0.21}, "top_side", false, "", 0},
@@ -219,7 +221,8 @@ const Placement kPlacements[] = {
 INSTANTIATE_TEST_SUITE_P(Supports, Placing, ::testing::ValuesIn(kPlacements),
                          [](const ::testing::TestParamInfo<Placement>& p) {
                            return p.param.item_category + "_on_" + p.param.support_category +
-                                  (p.param.region.empty() ? "" : "_" + p.param.region);
+                                  (p.param.region.empty() ? "" : "_" + p.param.region) + "_" +
+                                  std::to_string(p.index);
                          });
 
 // Bowl dropped into each open drawer (cabinet yaw 0: drawers open toward world -y).
