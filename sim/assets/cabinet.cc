@@ -89,7 +89,8 @@ void BuildWoodenCabinet(AssetWriter& w) {
 }
 
 void BuildWhiteCabinet(AssetWriter& w) {
-  BuildCabinet(w, {{0.93, 0.93, 0.91, 1}, {0.86, 0.86, 0.84, 1}, {0.2, 0.2, 0.22, 1}});
+  // Off-white carcass with light-grey fronts and dark handles (reads on white tables).
+  BuildCabinet(w, {{0.9, 0.89, 0.86, 1}, {0.78, 0.79, 0.8, 1}, {0.15, 0.15, 0.17, 1}});
 }
 
 }  // namespace foresight::sim::assets

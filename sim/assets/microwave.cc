@@ -12,7 +12,9 @@ constexpr GeomRole kSolid = GeomRole::kSolid;
 }  // namespace
 
 void BuildMicrowave(AssetWriter& w) {
-  w.Material("shell", {0.88, 0.88, 0.87, 1}, 0.4, 0.4);
+  // Silver-grey shell and a charcoal door so it reads against white kitchen tables.
+  w.Material("shell", {0.6, 0.61, 0.63, 1}, 0.6, 0.5);
+  w.Material("door", {0.18, 0.18, 0.2, 1}, 0.5, 0.5);
   w.Material("cavity", {0.75, 0.75, 0.72, 1}, 0.2, 0.2);
   w.Material("panel", {0.15, 0.15, 0.16, 1}, 0.5, 0.5);
   w.Material("glass", {0.05, 0.06, 0.07, 1}, 0.9, 0.9, 0.2);
@@ -32,7 +34,7 @@ void BuildMicrowave(AssetWriter& w) {
   w.OpenBody("door_body", {-hx, -0.088, 0.096});
   w.Joint("door", "hinge", {0, 0, 1}, -2.094, 0.0, 0.5, 0.002);
   w.Inertial({0.17, -0.01, 0}, 0.4, {0.0012, 0.0045, 0.004});
-  w.Box({hx, 0.008, 0.094}, {hx, -0.008, 0}, "shell");
+  w.Box({hx, 0.008, 0.094}, {hx, -0.008, 0}, "door");
   w.Box({0.13, 0.0005, 0.068}, {0.145, -0.0165, 0}, "glass", kVis);
   w.Box({0.006, 0.006, 0.06}, {0.30, -0.040, 0}, "handle", kSolid, kIdentityQuat, "handle");
   for (double z : {-0.045, 0.045}) {

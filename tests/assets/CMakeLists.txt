@@ -13,3 +13,7 @@ foresight_add_test(assets_render_test
   SOURCES asset_render_test.cc
   LIBS PkgConfig::OSMESA foresight_asset_test_scene
   LABELS slow)
+foresight_add_test(assets_scene_test
+  SOURCES asset_scene_test.cc
+  LIBS foresight_assets foresight_sim
+  LABELS slow)
