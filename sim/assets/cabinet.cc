@@ -43,14 +43,15 @@ void BuildDrawer(AssetWriter& w, const DrawerSpec& d) {
   w.Box({t, hy, 0.5 * wall_h}, {hx - t, yc, floor_top + 0.5 * wall_h}, "front");
   w.Box({t, hy, 0.5 * wall_h}, {-hx + t, yc, floor_top + 0.5 * wall_h}, "front");
   w.Box({hx, t, 0.5 * wall_h}, {0, y1 - t, floor_top + 0.5 * wall_h}, "front");  // back
-  // Front panel covering the slot, and the handle bar standing 2.5 cm proud of it.
+  // Front panel covering the slot, and the handle bar with a 2.5 cm gap behind it, so a
+  // gripper finger (1 cm thick) fits between bar and panel.
   const double fz0 = floor_top - 0.006, fz1 = floor_top + wall_h;
   const double fzc = 0.5 * (fz0 + fz1);
   w.Box({kHalfWidth - 0.011, 0.006, 0.5 * (fz1 - fz0)}, {0, kFrontY + 0.006, fzc}, "front");
-  w.Box({0.045, 0.006, 0.006}, {0, kFrontY - 0.025, fzc}, "handle", kSolid, kIdentityQuat,
+  w.Box({0.045, 0.006, 0.006}, {0, kFrontY - 0.031, fzc}, "handle", kSolid, kIdentityQuat,
         std::string(d.region) + "_handle");
   for (double x : {-0.035, 0.035}) {
-    w.Box({0.005, 0.0095, 0.005}, {x, kFrontY - 0.0095, fzc}, "handle");
+    w.Box({0.005, 0.0125, 0.005}, {x, kFrontY - 0.0125, fzc}, "handle");
   }
   // Region site (spec: half-size (0.030, 0.076, 0.102) rotated 90 deg about y).
   w.RegionSite(d.region, {0.030, 0.076, 0.102}, {0.003, 0.011, d.region_z},

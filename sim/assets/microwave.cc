@@ -36,9 +36,10 @@ void BuildMicrowave(AssetWriter& w) {
   w.Inertial({0.17, -0.01, 0}, 0.4, {0.0012, 0.0045, 0.004});
   w.Box({hx, 0.008, 0.094}, {hx, -0.008, 0}, "door");
   w.Box({0.13, 0.0005, 0.068}, {0.145, -0.0165, 0}, "glass", kVis);
-  w.Box({0.006, 0.006, 0.06}, {0.30, -0.040, 0}, "handle", kSolid, kIdentityQuat, "handle");
+  // Vertical bar with a 2.5 cm gap to the door for a gripper finger.
+  w.Box({0.006, 0.006, 0.06}, {0.30, -0.047, 0}, "handle", kSolid, kIdentityQuat, "handle");
   for (double z : {-0.045, 0.045}) {
-    w.Box({0.005, 0.0085, 0.005}, {0.30, -0.0255, z}, "handle");
+    w.Box({0.005, 0.0125, 0.005}, {0.30, -0.0285, z}, "handle");
   }
   w.CloseBody();
   w.Exclude("", "door_body");
