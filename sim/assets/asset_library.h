@@ -19,6 +19,15 @@
 //       flat_stove: hinge `<instance>/knob` about local z, range [-0.005, 2.1] rad, damping 1;
 //                  the burner visual `<instance>/burner_glow` (contype/conaffinity 0) starts
 //                  with rgba alpha 0: the task runtime sets alpha 1 while the stove is on.
+//   * Named geoms for the expert: drawer handle bars `<instance>/<region>_handle` (9 x 1.2 x
+//     1.2 cm, 2.5 cm gap to the drawer front, centre at cabinet-local y -0.111, z = region
+//     centre z - 0.009), microwave door handle `<instance>/handle` (vertical 1.2 x 1.2 x 12 cm
+//     bar, door-local x 0.30, 2.5 cm gap), stove knob `<instance>/knob_base` (disk r 2.2 cm)
+//     and `<instance>/knob_fin` (6 x 1.4 x 2.4 cm lever, world z 0.044..0.068 above the stove
+//     base). Drawer bodies are `<instance>/<region>_drawer`, the door `<instance>/door_body`,
+//     the knob `<instance>/knob_body`. tests/assets/asset_grasp_test.cc shows strategies that
+//     work with an 8 cm parallel gripper (e.g. close a drawer by pushing its handle bar: the
+//     drawer fronts are flush, so a hand pushing a lower front would hit the one above).
 //   * All collision geoms of an asset belong to bodies under its root body. Visual-only geoms
 //     (group 1) never collide; hidden collision geoms of movable objects are in group 3.
 //   * Joint ranges are written in radians / metres: the composed scene must use

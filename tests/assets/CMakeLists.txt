@@ -17,3 +17,7 @@ foresight_add_test(assets_scene_test
   SOURCES asset_scene_test.cc
   LIBS foresight_assets foresight_sim
   LABELS slow)
+foresight_add_test(assets_grasp_test
+  SOURCES asset_grasp_test.cc
+  LIBS foresight_asset_test_scene
+  LABELS slow)
