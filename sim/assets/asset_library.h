@@ -55,10 +55,10 @@ struct AssetPose {
 // Read-only facts about a category, for placement samplers and predicates.
 struct AssetInfo {
   std::string category;
-  bool fixture = false;          // fixtures are welded (no freejoint)
-  double horizontal_radius_m;    // radius of a vertical cylinder about the origin enclosing it
-  double height_m;               // top of the object above its origin
-  double bottom_offset_m;        // origin height above the object's lowest point (0: at bottom)
+  bool fixture = false;              // fixtures are welded (no freejoint)
+  double horizontal_radius_m;        // radius of a vertical cylinder about the origin enclosing it
+  double height_m;                   // top of the object above its origin
+  double bottom_offset_m;            // origin height above the object's lowest point (0: at bottom)
   std::vector<std::string> regions;  // site-backed regions, e.g. "top_region", "cook_region"
 };
 

@@ -39,7 +39,7 @@ void BuildDrawer(AssetWriter& w, const DrawerSpec& d) {
           {0, 0, floor_top});
   w.BoxInertial({0, 0.01, floor_top + 0.02}, 0.5, {2 * hx, y1 - kFrontY, wall_h});
   const double yc = 0.5 * (y0 + y1), hy = 0.5 * (y1 - y0);
-  w.Box({hx, hy, t}, {0, yc, floor_top - t}, "front");                       // floor
+  w.Box({hx, hy, t}, {0, yc, floor_top - t}, "front");  // floor
   w.Box({t, hy, 0.5 * wall_h}, {hx - t, yc, floor_top + 0.5 * wall_h}, "front");
   w.Box({t, hy, 0.5 * wall_h}, {-hx + t, yc, floor_top + 0.5 * wall_h}, "front");
   w.Box({hx, t, 0.5 * wall_h}, {0, y1 - t, floor_top + 0.5 * wall_h}, "front");  // back
@@ -54,8 +54,7 @@ void BuildDrawer(AssetWriter& w, const DrawerSpec& d) {
     w.Box({0.005, 0.0125, 0.005}, {x, kFrontY - 0.0125, fzc}, "handle");
   }
   // Region site (spec: half-size (0.030, 0.076, 0.102) rotated 90 deg about y).
-  w.RegionSite(d.region, {0.030, 0.076, 0.102}, {0.003, 0.011, d.region_z},
-               QuatY(M_PI / 2));
+  w.RegionSite(d.region, {0.030, 0.076, 0.102}, {0.003, 0.011, d.region_z}, QuatY(M_PI / 2));
   w.CloseBody();
   // The carcass is welded to the world, so MuJoCo's parent filter does not apply: exclude
   // drawer-carcass contacts explicitly; the joint limits keep the drawer in its slot.
@@ -69,9 +68,9 @@ void BuildCabinet(AssetWriter& w, const CabinetPaint& paint) {
   const double yc = 0.5 * (kFrontY + kBackY), hy = 0.5 * (kBackY - kFrontY);
   // Thin top and shelves leave >= 5.4 cm above each drawer floor: a bowl (5.1 cm) rides in any
   // drawer while it closes.
-  w.Box({kHalfWidth, hy, 0.00425}, {0, yc, kTopZ - 0.00425}, "carcass");             // top
-  w.Box({kHalfWidth, hy, kWall}, {0, yc, kWall}, "carcass");                         // bottom
-  for (double x : {kHalfWidth - kWall, -kHalfWidth + kWall}) {                       // sides
+  w.Box({kHalfWidth, hy, 0.00425}, {0, yc, kTopZ - 0.00425}, "carcass");  // top
+  w.Box({kHalfWidth, hy, kWall}, {0, yc, kWall}, "carcass");              // bottom
+  for (double x : {kHalfWidth - kWall, -kHalfWidth + kWall}) {            // sides
     w.Box({kWall, hy, 0.5 * kTopZ}, {x, yc, 0.5 * kTopZ}, "carcass");
   }
   w.Box({kHalfWidth, kWall, 0.5 * kTopZ}, {0, kBackY - kWall, 0.5 * kTopZ}, "carcass");  // back

@@ -14,38 +14,45 @@ constexpr GeomRole kSolid = GeomRole::kSolid;
 
 // A box lying flat (extents x, y, z full, m) with a label band around its middle and a stripe
 // on the top face, so the item reads at 224x224.
-void FlatBox(AssetWriter& w, const Vec3& e, const Rgba& body, const Rgba& label,
-             const Rgba& stripe, double mass_kg) {
+void FlatBox(AssetWriter& w, const Vec3& e, const Rgba& body, const Rgba& label, const Rgba& stripe,
+             double mass_kg) {
   w.Material("body", body, 0.3, 0.3);
   w.Material("label", label, 0.3, 0.3);
   w.Material("stripe", stripe, 0.3, 0.3);
   w.BoxInertial({0, 0, 0.5 * e[2]}, mass_kg, e);
   w.Box({0.5 * e[0], 0.5 * e[1], 0.5 * e[2]}, {0, 0, 0.5 * e[2]}, "body");
-  w.Box({0.22 * e[0], 0.5 * e[1] + 0.0005, 0.5 * e[2] + 0.0005}, {0, 0, 0.5 * e[2]}, "label",
-        kVis);
+  w.Box({0.22 * e[0], 0.5 * e[1] + 0.0005, 0.5 * e[2] + 0.0005}, {0, 0, 0.5 * e[2]}, "label", kVis);
   w.Box({0.45 * e[0], 0.12 * e[1], 0.0005}, {0, 0.25 * e[1], e[2] + 0.0003}, "stripe", kVis);
 }
 
 // Food can of radius r and height h: metal lathe with rims, two label bands.
-void Can(AssetWriter& w, double r, double h, const Rgba& upper, const Rgba& lower,
-         double split, double mass_kg) {
+void Can(AssetWriter& w, double r, double h, const Rgba& upper, const Rgba& lower, double split,
+         double mass_kg) {
   w.Material("metal", {0.75, 0.75, 0.77, 1}, 0.9, 0.8, 0.1);
   w.Material("upper", upper, 0.4, 0.4);
   w.Material("lower", lower, 0.4, 0.4);
   const double ixx = mass_kg * (3 * r * r + h * h) / 12.0;
   w.Inertial({0, 0, 0.5 * h}, mass_kg, {ixx, ixx, 0.5 * mass_kg * r * r});
   w.LatheVisual("mesh",
-                {{0, 0.001}, {r - 0.004, 0.001}, {r - 0.002, 0}, {r, 0.003}, {r, h - 0.003},
-                 {r - 0.002, h}, {r - 0.004, h - 0.002}, {0, h - 0.002}},
+                {{0, 0.001},
+                 {r - 0.004, 0.001},
+                 {r - 0.002, 0},
+                 {r, 0.003},
+                 {r, h - 0.003},
+                 {r - 0.002, h},
+                 {r - 0.004, h - 0.002},
+                 {0, h - 0.002}},
                 "metal", 40);
   w.LatheVisual("upper_mesh",
-                {{r + 0.0005, h * split}, {r + 0.0005, h - 0.006}, {r - 0.001, h - 0.006},
+                {{r + 0.0005, h * split},
+                 {r + 0.0005, h - 0.006},
+                 {r - 0.001, h - 0.006},
                  {r - 0.001, h * split}},
                 "upper", 40);
-  w.LatheVisual("lower_mesh",
-                {{r + 0.0005, 0.006}, {r + 0.0005, h * split}, {r - 0.001, h * split},
-                 {r - 0.001, 0.006}},
-                "lower", 40);
+  w.LatheVisual(
+      "lower_mesh",
+      {{r + 0.0005, 0.006}, {r + 0.0005, h * split}, {r - 0.001, h * split}, {r - 0.001, 0.006}},
+      "lower", 40);
   w.Cylinder(r, 0.5 * h, {0, 0, 0.5 * h}, "", kCol);
 }
 
@@ -60,22 +67,27 @@ void Bottle(AssetWriter& w, double sx, double sy, double h, const Rgba& body, co
   const double shoulder = 0.72 * h, neck_r = 0.011;
   w.BoxInertial({0, 0, 0.4 * h}, mass_kg, {sx, sy, h});
   w.LatheVisual("mesh",
-                {{0, 0}, {r - 0.004, 0}, {r, 0.005}, {r, shoulder - 0.01},
-                 {0.75 * r, shoulder + 0.008}, {neck_r + 0.002, h - 0.025}, {0, h - 0.025}},
+                {{0, 0},
+                 {r - 0.004, 0},
+                 {r, 0.005},
+                 {r, shoulder - 0.01},
+                 {0.75 * r, shoulder + 0.008},
+                 {neck_r + 0.002, h - 0.025},
+                 {0, h - 0.025}},
                 "body", 32, scale_x, 1.0);
-  w.LatheVisual("label_mesh",
-                {{r + 0.0006, 0.2 * h}, {r + 0.0006, 0.58 * h}, {r - 0.002, 0.58 * h},
-                 {r - 0.002, 0.2 * h}},
-                "label", 32, scale_x, 1.0);
+  w.LatheVisual(
+      "label_mesh",
+      {{r + 0.0006, 0.2 * h}, {r + 0.0006, 0.58 * h}, {r - 0.002, 0.58 * h}, {r - 0.002, 0.2 * h}},
+      "label", 32, scale_x, 1.0);
   w.Cylinder(neck_r, 0.0125, {0, 0, h - 0.0125}, "cap", kSolid);
   w.Box({0.5 * sx, 0.5 * sy, 0.5 * shoulder}, {0, 0, 0.5 * shoulder}, "", kCol);
-  w.Box({0.35 * sx, 0.35 * sy, 0.5 * (h - 0.025 - shoulder)},
-        {0, 0, 0.5 * (h - 0.025 + shoulder)}, "", kCol);
+  w.Box({0.35 * sx, 0.35 * sy, 0.5 * (h - 0.025 - shoulder)}, {0, 0, 0.5 * (h - 0.025 + shoulder)},
+        "", kCol);
 }
 
 // Gable-top carton: square section s, height h (ridge included).
-void Carton(AssetWriter& w, double s, double h, const Rgba& body, const Rgba& band,
-            const Rgba& cap, double mass_kg) {
+void Carton(AssetWriter& w, double s, double h, const Rgba& body, const Rgba& band, const Rgba& cap,
+            double mass_kg) {
   const double gable = 0.022, fin = 0.006;
   const double hb = h - gable - fin;  // height of the vertical walls
   w.Material("body", body, 0.2, 0.2);
@@ -90,7 +102,8 @@ void Carton(AssetWriter& w, double s, double h, const Rgba& body, const Rgba& ba
   roof.vertices = {-a, -a, 0, a, -a, 0, a, a, 0, -a, a, 0, -a, 0, gable, a, 0, gable};
   roof.faces = {0, 2, 1, 0, 3, 2, 0, 1, 5, 0, 5, 4, 3, 4, 5, 3, 5, 2, 0, 4, 3, 1, 2, 5};
   if (SignedVolume(roof) < 0) {
-    for (size_t f = 0; f < roof.faces.size(); f += 3) std::swap(roof.faces[f + 1], roof.faces[f + 2]);
+    for (size_t f = 0; f < roof.faces.size(); f += 3)
+      std::swap(roof.faces[f + 1], roof.faces[f + 2]);
   }
   w.Mesh("roof", roof);
   GeomSpec g;
@@ -107,8 +120,8 @@ void Carton(AssetWriter& w, double s, double h, const Rgba& body, const Rgba& ba
 }  // namespace
 
 void BuildCookies(AssetWriter& w) {
-  FlatBox(w, {0.083, 0.062, 0.019}, {0.1, 0.2, 0.55, 1}, {0.95, 0.75, 0.2, 1},
-          {0.85, 0.1, 0.1, 1}, 0.1);
+  FlatBox(w, {0.083, 0.062, 0.019}, {0.1, 0.2, 0.55, 1}, {0.95, 0.75, 0.2, 1}, {0.85, 0.1, 0.1, 1},
+          0.1);
 }
 
 void BuildButter(AssetWriter& w) {
@@ -122,8 +135,8 @@ void BuildCreamCheese(AssetWriter& w) {
 }
 
 void BuildChocolatePudding(AssetWriter& w) {
-  FlatBox(w, {0.080, 0.046, 0.027}, {0.35, 0.2, 0.1, 1}, {0.9, 0.8, 0.6, 1},
-          {0.7, 0.1, 0.15, 1}, 0.1);
+  FlatBox(w, {0.080, 0.046, 0.027}, {0.35, 0.2, 0.1, 1}, {0.9, 0.8, 0.6, 1}, {0.7, 0.1, 0.15, 1},
+          0.1);
 }
 
 void BuildAlphabetSoup(AssetWriter& w) {
@@ -135,23 +148,22 @@ void BuildTomatoSauce(AssetWriter& w) {
 }
 
 void BuildBbqSauce(AssetWriter& w) {
-  Bottle(w, 0.029, 0.047, 0.130, {0.3, 0.1, 0.04, 1}, {0.95, 0.65, 0.15, 1},
-         {0.1, 0.1, 0.1, 1}, 0.15);
+  Bottle(w, 0.029, 0.047, 0.130, {0.3, 0.1, 0.04, 1}, {0.95, 0.65, 0.15, 1}, {0.1, 0.1, 0.1, 1},
+         0.15);
 }
 
 void BuildKetchup(AssetWriter& w) {
-  Bottle(w, 0.037, 0.056, 0.146, {0.82, 0.06, 0.04, 1}, {0.95, 0.95, 0.9, 1},
-         {0.95, 0.95, 0.95, 1}, 0.15);
+  Bottle(w, 0.037, 0.056, 0.146, {0.82, 0.06, 0.04, 1}, {0.95, 0.95, 0.9, 1}, {0.95, 0.95, 0.95, 1},
+         0.15);
 }
 
 void BuildSaladDressing(AssetWriter& w) {
-  Bottle(w, 0.036, 0.053, 0.146, {0.93, 0.88, 0.62, 1}, {0.25, 0.55, 0.2, 1},
-         {0.2, 0.5, 0.15, 1}, 0.15);
+  Bottle(w, 0.036, 0.053, 0.146, {0.93, 0.88, 0.62, 1}, {0.25, 0.55, 0.2, 1}, {0.2, 0.5, 0.15, 1},
+         0.15);
 }
 
 void BuildMilk(AssetWriter& w) {
-  Carton(w, 0.053, 0.131, {0.97, 0.97, 0.97, 1}, {0.15, 0.35, 0.8, 1}, {0.15, 0.35, 0.8, 1},
-         0.2);
+  Carton(w, 0.053, 0.131, {0.97, 0.97, 0.97, 1}, {0.15, 0.35, 0.8, 1}, {0.15, 0.35, 0.8, 1}, 0.2);
 }
 
 void BuildOrangeJuice(AssetWriter& w) {
@@ -165,14 +177,21 @@ void BuildWineBottle(AssetWriter& w) {
   w.Material("capsule", {0.55, 0.05, 0.1, 1}, 0.6, 0.6);
   w.Inertial({0, 0, 0.055}, 0.35, {0.0007, 0.0007, 0.00008});
   w.LatheVisual("mesh",
-                {{0, 0.002}, {0.019, 0}, {0.0215, 0.004}, {0.0215, 0.1}, {0.017, 0.114},
-                 {0.0095, 0.125}, {0.0085, 0.152}, {0.0095, 0.154}, {0.0095, 0.158},
+                {{0, 0.002},
+                 {0.019, 0},
+                 {0.0215, 0.004},
+                 {0.0215, 0.1},
+                 {0.017, 0.114},
+                 {0.0095, 0.125},
+                 {0.0085, 0.152},
+                 {0.0095, 0.154},
+                 {0.0095, 0.158},
                  {0, 0.158}},
                 "glass", 32);
-  w.LatheVisual("label_mesh",
-                {{0.0219, 0.03}, {0.0219, 0.08}, {0.021, 0.08}, {0.021, 0.03}}, "label", 32);
-  w.LatheVisual("capsule_mesh",
-                {{0.0092, 0.135}, {0.0099, 0.1585}, {0, 0.1585}, {0, 0.135}}, "capsule", 24);
+  w.LatheVisual("label_mesh", {{0.0219, 0.03}, {0.0219, 0.08}, {0.021, 0.08}, {0.021, 0.03}},
+                "label", 32);
+  w.LatheVisual("capsule_mesh", {{0.0092, 0.135}, {0.0099, 0.1585}, {0, 0.1585}, {0, 0.135}},
+                "capsule", 24);
   w.Cylinder(0.0215, 0.05, {0, 0, 0.05}, "", kCol);
   w.Cylinder(0.016, 0.011, {0, 0, 0.111}, "", kCol);
   w.Cylinder(0.009, 0.018, {0, 0, 0.14}, "", kCol);

@@ -50,7 +50,8 @@ TriMesh Lathe(const std::vector<ProfilePoint>& profile, int segments, double sca
     }
   }
   if (SignedVolume(mesh) < 0) {
-    for (size_t f = 0; f < mesh.faces.size(); f += 3) std::swap(mesh.faces[f + 1], mesh.faces[f + 2]);
+    for (size_t f = 0; f < mesh.faces.size(); f += 3)
+      std::swap(mesh.faces[f + 1], mesh.faces[f + 2]);
   }
   FS_CHECK(SignedVolume(mesh) > 0, "Lathe: profile encloses no volume");
   return mesh;

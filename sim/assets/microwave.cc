@@ -24,9 +24,9 @@ void BuildMicrowave(AssetWriter& w) {
   w.Box({hx, hy, 0.007}, {0, yc, 0.007}, "cavity");                           // floor, top 0.014
   w.Box({hx, hy, 0.008}, {0, yc, top - 0.008}, "shell");                      // roof
   w.Box({0.0075, hy, 0.086}, {-hx + 0.0075, yc, 0.1}, "shell");               // left wall
-  w.Box({0.02375, hy, 0.086}, {0.14875, yc, 0.1}, "shell");                    // control block
+  w.Box({0.02375, hy, 0.086}, {0.14875, yc, 0.1}, "shell");                   // control block
   w.Box({0.14125, 0.0075, 0.086}, {-0.01625, y1 - 0.0075, 0.1}, "cavity");    // back wall
-  w.Box({0.022, 0.0005, 0.07}, {0.14875, y0 - 0.0005, 0.11}, "panel", kVis);   // control face
+  w.Box({0.022, 0.0005, 0.07}, {0.14875, y0 - 0.0005, 0.11}, "panel", kVis);  // control face
   w.Cylinder(0.009, 0.002, {0.14875, y0 - 0.002, 0.06}, "handle", kVis, QuatX(M_PI / 2));
   w.RegionSite("heating_region", {0.12, 0.0835, 0.08}, {0, 0.01, 0.096});
   w.RegionSite("top_side", {0.12, 0.0835, 0.005}, {0, 0.01, 0.20});

@@ -47,8 +47,8 @@ Quat QuatMul(const Quat& a, const Quat& b) {
 AssetWriter::AssetWriter(std::string instance, bool movable)
     : instance_(std::move(instance)), movable_(movable) {
   FS_CHECK(!instance_.empty(), "AssetWriter: empty instance name");
-  FS_CHECK(instance_.find_first_of("\"<>& ") == std::string::npos,
-           "AssetWriter: instance name '", instance_, "' has characters not allowed in MJCF names");
+  FS_CHECK(instance_.find_first_of("\"<>& ") == std::string::npos, "AssetWriter: instance name '",
+           instance_, "' has characters not allowed in MJCF names");
 }
 
 void AssetWriter::Indent() {
@@ -71,7 +71,8 @@ void AssetWriter::OpenBody(const std::string& local_name, const Vec3& pos, const
   Indent();
   body_ << "<body name=\"" << BodyName(local_name) << "\" pos=\"" << Nums({pos[0], pos[1], pos[2]})
         << "\"";
-  if (quat != kIdentityQuat) body_ << " quat=\"" << Nums({quat[0], quat[1], quat[2], quat[3]}) << "\"";
+  if (quat != kIdentityQuat)
+    body_ << " quat=\"" << Nums({quat[0], quat[1], quat[2], quat[3]}) << "\"";
   body_ << ">\n";
   ++depth_;
 }
@@ -113,7 +114,8 @@ void AssetWriter::Geom(const GeomSpec& g) {
   }
   if (!g.mesh.empty()) body_ << " mesh=\"" << Name(g.mesh) << "\"";
   if (!g.material.empty()) body_ << " material=\"" << Name(g.material) << "\"";
-  if (g.rgba[3] >= 0) body_ << " rgba=\"" << Nums({g.rgba[0], g.rgba[1], g.rgba[2], g.rgba[3]}) << "\"";
+  if (g.rgba[3] >= 0)
+    body_ << " rgba=\"" << Nums({g.rgba[0], g.rgba[1], g.rgba[2], g.rgba[3]}) << "\"";
   switch (g.role) {
     case GeomRole::kVisual:
       body_ << " group=\"1\" contype=\"0\" conaffinity=\"0\" mass=\"0\"";
@@ -129,8 +131,8 @@ void AssetWriter::Geom(const GeomSpec& g) {
   body_ << "/>\n";
 }
 
-void AssetWriter::Box(const Vec3& half, const Vec3& pos, const std::string& material,
-                      GeomRole role, const Quat& quat, const std::string& name) {
+void AssetWriter::Box(const Vec3& half, const Vec3& pos, const std::string& material, GeomRole role,
+                      const Quat& quat, const std::string& name) {
   GeomSpec g;
   g.type = "box";
   g.size = {half[0], half[1], half[2]};
@@ -157,8 +159,7 @@ void AssetWriter::Cylinder(double radius, double half_height, const Vec3& pos,
 }
 
 void AssetWriter::CollisionRing(int count, ProfilePoint from, ProfilePoint to, double half_thick,
-                                double yaw_offset_rad, GeomRole role,
-                                const std::string& material) {
+                                double yaw_offset_rad, GeomRole role, const std::string& material) {
   const double dr = to.r_m - from.r_m, dz = to.z_m - from.z_m;
   const double len = std::sqrt(dr * dr + dz * dz);
   const double tilt = std::atan2(dr, dz);  // rotation about the tangential axis
@@ -175,9 +176,9 @@ void AssetWriter::CollisionRing(int count, ProfilePoint from, ProfilePoint to, d
   }
 }
 
-void AssetWriter::LatheVisual(const std::string& mesh_name, const std::vector<ProfilePoint>& profile,
-                              const std::string& material, int segments, double scale_x,
-                              double scale_y, const Vec3& pos) {
+void AssetWriter::LatheVisual(const std::string& mesh_name,
+                              const std::vector<ProfilePoint>& profile, const std::string& material,
+                              int segments, double scale_x, double scale_y, const Vec3& pos) {
   Mesh(mesh_name, Lathe(profile, segments, scale_x, scale_y));
   GeomSpec g;
   g.type = "mesh";
@@ -194,7 +195,8 @@ void AssetWriter::RegionSite(const std::string& region, const Vec3& half, const 
   body_ << "<site name=\"" << Name(region) << "\" type=\"box\" size=\""
         << Nums({half[0], half[1], half[2]}) << "\" pos=\"" << Nums({pos[0], pos[1], pos[2]})
         << "\"";
-  if (quat != kIdentityQuat) body_ << " quat=\"" << Nums({quat[0], quat[1], quat[2], quat[3]}) << "\"";
+  if (quat != kIdentityQuat)
+    body_ << " quat=\"" << Nums({quat[0], quat[1], quat[2], quat[3]}) << "\"";
   body_ << " group=\"4\" rgba=\"0 1 0 0\"/>\n";
 }
 
@@ -209,8 +211,8 @@ void AssetWriter::Joint(const std::string& local_name, const std::string& type, 
 }
 
 void AssetWriter::Exclude(const std::string& body1, const std::string& body2) {
-  frag_.contacts += "<exclude body1=\"" + BodyName(body1) + "\" body2=\"" + BodyName(body2) +
-                    "\"/>\n";
+  frag_.contacts +=
+      "<exclude body1=\"" + BodyName(body1) + "\" body2=\"" + BodyName(body2) + "\"/>\n";
 }
 
 void AssetWriter::Raw(const std::string& text) {

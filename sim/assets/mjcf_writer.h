@@ -30,15 +30,15 @@ inline Quat QuatX(double a) { return QuatAxisAngle({1, 0, 0}, a); }
 enum class GeomRole { kVisual, kCollision, kSolid };
 
 struct GeomSpec {
-  std::string type = "box";       // MJCF geom type
-  std::vector<double> size;       // MJCF size (half-sizes for box, r/half-length for cylinder)
-  Vec3 pos{0, 0, 0};              // in the enclosing body frame, m
+  std::string type = "box";  // MJCF geom type
+  std::vector<double> size;  // MJCF size (half-sizes for box, r/half-length for cylinder)
+  Vec3 pos{0, 0, 0};         // in the enclosing body frame, m
   Quat quat = kIdentityQuat;
-  std::string material;           // local material name (prefixed by the writer), or empty
-  std::string mesh;               // local mesh name for type "mesh"
-  std::string name;               // local geom name, or empty for unnamed
+  std::string material;  // local material name (prefixed by the writer), or empty
+  std::string mesh;      // local mesh name for type "mesh"
+  std::string name;      // local geom name, or empty for unnamed
   GeomRole role = GeomRole::kSolid;
-  Rgba rgba{0, 0, 0, -1};         // overrides the material when alpha >= 0
+  Rgba rgba{0, 0, 0, -1};  // overrides the material when alpha >= 0
 };
 
 class AssetWriter {

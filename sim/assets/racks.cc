@@ -18,7 +18,7 @@ void BuildWineRack(AssetWriter& w) {
   w.Material("dark", {0.3, 0.17, 0.08, 1}, 0.2, 0.2);
   const double hx = 0.1345, hy = 0.127, cup_y = -0.080, shelf_z = 0.217;
   w.Box({hx, hy, 0.0075}, {0, 0, 0.0075}, "wood");  // base board
-  for (double x : {-0.12, 0.12}) {                   // side frames: front and back posts
+  for (double x : {-0.12, 0.12}) {                  // side frames: front and back posts
     w.Box({0.012, 0.012, 0.1575}, {x, cup_y, 0.1725}, "wood");
     w.Box({0.012, 0.012, 0.1575}, {x, 0.105, 0.1725}, "wood");
     w.Box({0.012, 0.105, 0.01}, {x, 0.0125, 0.32}, "wood");
@@ -45,13 +45,13 @@ void BuildDeskCaddy(AssetWriter& w) {
   w.Material("body", {0.62, 0.45, 0.3, 1}, 0.2, 0.2);
   w.Material("inner", {0.5, 0.35, 0.22, 1}, 0.2, 0.2);
   const double hx = 0.0755, hy = 0.217, t = 0.003;
-  w.Box({hx, hy, t}, {0, 0, t}, "body");                                       // base
-  w.Box({t, hy, 0.05}, {-hx + t, 0, 0.056}, "body");                           // front wall
-  w.Box({t, hy, 0.0805}, {hx - t, 0, 0.0865}, "body");                         // back wall
+  w.Box({hx, hy, t}, {0, 0, t}, "body");                                            // base
+  w.Box({t, hy, 0.05}, {-hx + t, 0, 0.056}, "body");                                // front wall
+  w.Box({t, hy, 0.0805}, {hx - t, 0, 0.0865}, "body");                              // back wall
   for (double y : {-hy + t, hy - t}) w.Box({hx, t, 0.067}, {0, y, 0.073}, "body");  // ends
   for (double y : {-0.080, 0.080}) w.Box({hx - 2 * t, t, 0.067}, {0, y, 0.073}, "inner");
-  w.Box({t, 0.077, 0.0805}, {0.003, 0, 0.0865}, "inner");                      // middle divider
-  w.Box({0.033, 0.077, 0.010}, {0.0375, 0, 0.016}, "inner");                   // raised floor
+  w.Box({t, 0.077, 0.0805}, {0.003, 0, 0.0865}, "inner");     // middle divider
+  w.Box({0.033, 0.077, 0.010}, {0.0375, 0, 0.016}, "inner");  // raised floor
   w.RegionSite("right_contain_region", {0.062, 0.062, 0.060}, {0, -0.143, 0.066});
   w.RegionSite("left_contain_region", {0.062, 0.062, 0.060}, {0, 0.146, 0.066});
   w.RegionSite("back_contain_region", {0.028, 0.062, 0.060}, {0.034, -0.001, 0.086});

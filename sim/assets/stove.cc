@@ -37,8 +37,7 @@ void BuildFlatStove(AssetWriter& w) {
   w.Joint("knob", "hinge", {0, 0, 1}, -0.005, 2.1, 1.0, 0.0005);
   w.Inertial({0, 0, 0.02}, 0.05, {2e-5, 2e-5, 2e-5});
   w.Cylinder(0.022, 0.011, {0, 0, 0.011}, "knob", GeomRole::kSolid, kIdentityQuat, "knob_base");
-  w.Box({0.03, 0.007, 0.012}, {0, 0, 0.034}, "knob", GeomRole::kSolid, kIdentityQuat,
-        "knob_fin");
+  w.Box({0.03, 0.007, 0.012}, {0, 0, 0.034}, "knob", GeomRole::kSolid, kIdentityQuat, "knob_fin");
   w.Box({0.004, 0.0075, 0.0005}, {0.024, 0, 0.0462}, "burner", kVis);  // pointer mark
   w.CloseBody();
   w.Exclude("", "knob_body");

@@ -81,13 +81,34 @@ TEST(AssetRegistry, ListsEveryCategoryOnce) {
   EXPECT_EQ(cats.size(), 28u);
   std::set<std::string> unique(cats.begin(), cats.end());
   EXPECT_EQ(unique.size(), cats.size());
-  for (const char* c : {"akita_black_bowl", "plate", "glazed_rim_porcelain_ramekin", "cookies",
-                        "alphabet_soup", "tomato_sauce", "bbq_sauce", "ketchup",
-                        "salad_dressing", "milk", "orange_juice", "butter", "cream_cheese",
-                        "chocolate_pudding", "wine_bottle", "moka_pot", "porcelain_mug",
-                        "red_coffee_mug", "white_yellow_mug", "black_book", "chefmate_8_frypan",
-                        "basket", "wooden_cabinet", "white_cabinet", "flat_stove", "microwave",
-                        "wine_rack", "desk_caddy"}) {
+  for (const char* c : {"akita_black_bowl",
+                        "plate",
+                        "glazed_rim_porcelain_ramekin",
+                        "cookies",
+                        "alphabet_soup",
+                        "tomato_sauce",
+                        "bbq_sauce",
+                        "ketchup",
+                        "salad_dressing",
+                        "milk",
+                        "orange_juice",
+                        "butter",
+                        "cream_cheese",
+                        "chocolate_pudding",
+                        "wine_bottle",
+                        "moka_pot",
+                        "porcelain_mug",
+                        "red_coffee_mug",
+                        "white_yellow_mug",
+                        "black_book",
+                        "chefmate_8_frypan",
+                        "basket",
+                        "wooden_cabinet",
+                        "white_cabinet",
+                        "flat_stove",
+                        "microwave",
+                        "wine_rack",
+                        "desk_caddy"}) {
     EXPECT_TRUE(HasCategory(c)) << c;
   }
   EXPECT_FALSE(HasCategory("teapot"));
@@ -253,8 +274,7 @@ TEST_P(EachCategory, CompilesAloneAndKeepsNamingContract) {
 
 // Footprint radius about the origin and top height of every visible or colliding geom, from
 // the compiled model (box corners, cylinder rims, mesh vertices).
-void MeasureExtent(const mjModel* m, const mjData* d, double* radius, double* top,
-                   double* bottom) {
+void MeasureExtent(const mjModel* m, const mjData* d, double* radius, double* top, double* bottom) {
   *radius = 0;
   *top = -1e9;
   *bottom = 1e9;

@@ -37,9 +37,13 @@ XmlFragment Gripper(const std::array<double, 3>& start, bool horizontal) {
                 (horizontal ? "0.70710678 0.70710678 0 0" : "1 0 0 0") + "\">\n" +
                 "<geom type=\"box\" size=\"0.012 0.05 0.01\" pos=\"0 0 0.06\" mass=\"0.5\"/>\n"
                 "<body name=\"f1\"><joint name=\"f1\" type=\"slide\" axis=\"0 1 0\" "
-                "limited=\"true\" range=\"0 0.04\" damping=\"20\"/>" + finger + "</body>\n"
+                "limited=\"true\" range=\"0 0.04\" damping=\"20\"/>" +
+                finger +
+                "</body>\n"
                 "<body name=\"f2\"><joint name=\"f2\" type=\"slide\" axis=\"0 -1 0\" "
-                "limited=\"true\" range=\"0 0.04\" damping=\"20\"/>" + finger + "</body>\n"
+                "limited=\"true\" range=\"0 0.04\" damping=\"20\"/>" +
+                finger +
+                "</body>\n"
                 "</body>\n</body>\n";
   f.contacts = "<exclude body1=\"f1\" body2=\"f2\"/>\n";
   return f;
@@ -143,12 +147,12 @@ TEST_P(DrawerHandle, GripperPullsDrawerOpenAndPushesItShut) {
   }
   ASSERT_TRUE(rig->ok());
   rig->Go({0.4, 0, 0, 0, 0, open});
-  rig->Go({1.0, in[0], in[1], in[2], 0, open});          // fingers around the bar
-  rig->Go({0.5, in[0], in[1], in[2], 0, 0.0});           // close on it
-  rig->Go({2.5, in[0], in[1] - 0.155, in[2], 0, 0.0});   // pull toward -y
+  rig->Go({1.0, in[0], in[1], in[2], 0, open});         // fingers around the bar
+  rig->Go({0.5, in[0], in[1], in[2], 0, 0.0});          // close on it
+  rig->Go({2.5, in[0], in[1] - 0.155, in[2], 0, 0.0});  // pull toward -y
   rig->Go({0.5, in[0], in[1] - 0.155, in[2], 0, 0.0});
   EXPECT_LT(rig->Q(joint), -0.14) << "Open test fails after pulling the handle";
-  rig->Go({2.5, in[0], in[1] + 0.008, in[2], 0, 0.0});   // push back past closed
+  rig->Go({2.5, in[0], in[1] + 0.008, in[2], 0, 0.0});  // push back past closed
   rig->Go({0.5, in[0], in[1] + 0.008, in[2], 0, 0.0});
   EXPECT_GT(rig->Q(joint), 0.0) << "Close test fails after pushing the handle";
   EXPECT_EQ(rig->Warnings(), 0);
@@ -183,9 +187,9 @@ TEST(KnobFin, GripperTurnsStoveOn) {
   Rig rig({BuildAsset("flat_stove", "stove", {{0, 0, 0}, 0})}, {0, 0, 0.047 + 0.08});
   ASSERT_TRUE(rig.ok());
   rig.Go({0.4, 0, 0, 0, 0, 0.03});
-  rig.Go({1.0, 0, 0, -0.08, 0, 0.03});   // fingers either side of the fin
-  rig.Go({0.5, 0, 0, -0.08, 0, 0.0});    // pinch
-  rig.Go({1.5, 0, 0, -0.08, 0.9, 0.0});  // twist
+  rig.Go({1.0, 0, 0, -0.08, 0, 0.03});    // fingers either side of the fin
+  rig.Go({0.5, 0, 0, -0.08, 0, 0.0});     // pinch
+  rig.Go({1.5, 0, 0, -0.08, 0.9, 0.0});   // twist
   rig.Go({0.5, 0, 0, -0.08, 0.9, 0.03});  // release
   rig.Go({0.5, 0, 0, 0.0, 0.9, 0.03});    // lift away
   EXPECT_GE(rig.Q("stove/knob"), 0.5) << "TurnOn test fails after twisting the fin";
@@ -236,12 +240,12 @@ const Pick kPicks[] = {
     {"bbq_sauce", {0, 0, 0.07}, M_PI / 2, 0.025},
     {"wine_bottle", {0, 0, 0.125}, 0, 0.02},
     {"black_book", {0, 0, 0.09}, M_PI / 2, 0.03},
-    {"akita_black_bowl", {0.049, 0, 0.03}, M_PI / 2, 0.012},    // pinch the rim wall
+    {"akita_black_bowl", {0.049, 0, 0.03}, M_PI / 2, 0.012},  // pinch the rim wall
     {"glazed_rim_porcelain_ramekin", {0.042, 0, 0.022}, M_PI / 2, 0.012},
-    {"porcelain_mug", {-0.045, 0, 0.07}, M_PI / 2, 0.012},      // rim opposite the handle
+    {"porcelain_mug", {-0.045, 0, 0.07}, M_PI / 2, 0.012},  // rim opposite the handle
     {"white_yellow_mug", {-0.051, 0, 0.07}, M_PI / 2, 0.012},
     {"red_coffee_mug", {-0.044, 0, 0.09}, M_PI / 2, 0.012},
-    {"moka_pot", {0, 0, 0.105}, 0, 0.04},                        // upper chamber
+    {"moka_pot", {0, 0, 0.105}, 0, 0.04},  // upper chamber
 };
 
 INSTANTIATE_TEST_SUITE_P(Objects, Picking, ::testing::ValuesIn(kPicks),

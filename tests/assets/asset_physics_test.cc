@@ -86,8 +86,8 @@ bool InSite(const World& w, const double* p, const std::string& site) {
   const double* r = w.d->site_xmat + 9 * s;
   const double* h = w.m->site_size + 3 * s;
   for (int i = 0; i < 3; ++i) {
-    const double ext = std::abs(r[3 * i]) * h[0] + std::abs(r[3 * i + 1]) * h[1] +
-                       std::abs(r[3 * i + 2]) * h[2];
+    const double ext =
+        std::abs(r[3 * i]) * h[0] + std::abs(r[3 * i + 1]) * h[1] + std::abs(r[3 * i + 2]) * h[2];
     const double lo = c[i] - ext - (i == 2 ? 0.01 : 0.0), hi = c[i] + ext;
     if (!(lo < p[i] && p[i] < hi)) return false;
   }
@@ -121,8 +121,7 @@ std::vector<std::string> Movable() {
   return out;
 }
 
-class Settling
-    : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
+class Settling : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
 TEST_P(Settling, DropFrom2cmSettlesUprightWithoutDrift) {
   const auto& [c, integrator] = GetParam();
@@ -192,27 +191,69 @@ TEST_P(Placing, ItemSettlesAndPassesRegionTest) {
 
 const Placement kPlacements[] = {
     {"plate", {{0, 0, 0}, 0}, "akita_black_bowl", {0.005, 0, 0.03}, "", false, "", 0},
-    {"glazed_rim_porcelain_ramekin", {{0, 0, 0}, 0}, "akita_black_bowl", {0, 0, 0.045}, "",
-     false, "", 0},
+    {"glazed_rim_porcelain_ramekin",
+     {{0, 0, 0}, 0},
+     "akita_black_bowl",
+     {0, 0, 0.045},
+     "",
+     false,
+     "",
+     0},
     {"cookies", {{0, 0, 0}, 0}, "akita_black_bowl", {0, 0, 0.04}, "", false, "", 0},
     {"akita_black_bowl", {{0, 0, 0}, 0}, "cream_cheese", {0, 0, 0.06}, "", false, "", 0},
     {"plate", {{0, 0, 0}, 0}, "porcelain_mug", {0, 0, 0.03}, "", false, "", 0},
     {"plate", {{0, 0, 0}, 0}, "white_yellow_mug", {0, 0, 0.03}, "", false, "", 0},
-    {"wooden_cabinet", {{0, 0, 0}, 2.7}, "akita_black_bowl", {0, 0.01, 0.24}, "top_side", false,
-     "", 0},
-    {"wooden_cabinet", {{0, 0, 0}, 3.14159}, "wine_bottle", {0, 0.01, 0.24}, "top_side", false,
-     "", 0},
-    {"flat_stove", {{0, 0, 0}, 0}, "akita_black_bowl", {0.15, 0, 0.04}, "cook_region", false,
-     "", 0},
+    {"wooden_cabinet",
+     {{0, 0, 0}, 2.7},
+     "akita_black_bowl",
+     {0, 0.01, 0.24},
+     "top_side",
+     false,
+     "",
+     0},
+    {"wooden_cabinet",
+     {{0, 0, 0}, 3.14159},
+     "wine_bottle",
+     {0, 0.01, 0.24},
+     "top_side",
+     false,
+     "",
+     0},
+    {"flat_stove",
+     {{0, 0, 0}, 0},
+     "akita_black_bowl",
+     {0.15, 0, 0.04},
+     "cook_region",
+     false,
+     "",
+     0},
     {"flat_stove", {{0, 0, 0}, 0}, "moka_pot", {0.15, 0, 0.04}, "cook_region", false, "", 0},
     {"wine_rack", {{0, 0, 0}, 0}, "wine_bottle", {0, -0.08, 0.225}, "top_region", false, "", 0},
-    {"wine_rack", {{0, 0, 0}, 3.14159}, "wine_bottle", {0.009, 0.072, 0.235}, "top_region", false,
-     "", 0},
-    {"microwave", {{0, 0, 0}, 0}, "white_yellow_mug", {0, 0.01, 0.025}, "heating_region", true,
-     "door", -1.8},
+    {"wine_rack",
+     {{0, 0, 0}, 3.14159},
+     "wine_bottle",
+     {0.009, 0.072, 0.235},
+     "top_region",
+     false,
+     "",
+     0},
+    {"microwave",
+     {{0, 0, 0}, 0},
+     "white_yellow_mug",
+     {0, 0.01, 0.025},
+     "heating_region",
+     true,
+     "door",
+     -1.8},
     {"microwave", {{0, 0, 0}, 0}, "porcelain_mug", {0, 0.01, 0.21}, "top_side", false, "", 0},
-    {"desk_caddy", {{0, 0, 0}, 0}, "black_book", {0.034, 0, 0.035}, "back_contain_region", true,
-     "", 0},
+    {"desk_caddy",
+     {{0, 0, 0}, 0},
+     "black_book",
+     {0.034, 0, 0.035},
+     "back_contain_region",
+     true,
+     "",
+     0},
     {"basket", {{0, 0, 0}, 0}, "alphabet_soup", {0, 0, 0.03}, "contain_region", true, "", 0},
     {"basket", {{0, 0, 0}, 0}, "milk", {0, 0, 0.03}, "contain_region", true, "", 0},
     {"basket", {{0, 0, 0}, 0}, "cream_cheese", {0, 0, 0.03}, "contain_region", true, "", 0},

@@ -103,8 +103,8 @@ ImageU8 Render(const Shot& shot, double* foreground_fraction) {
   for (int y = kTile / 4; y < 3 * kTile / 4; ++y) {
     for (int x = kTile / 4; x < 3 * kTile / 4; ++x) {
       const unsigned char* p = img.Row(y) + 3 * x;
-      const int diff = std::abs(p[0] - corner[0]) + std::abs(p[1] - corner[1]) +
-                       std::abs(p[2] - corner[2]);
+      const int diff =
+          std::abs(p[0] - corner[0]) + std::abs(p[1] - corner[1]) + std::abs(p[2] - corner[2]);
       fg += diff > 60;
       ++total;
     }
@@ -124,12 +124,10 @@ TEST(AssetRender, ContactSheetShowsEveryAsset) {
   shots.push_back({"wooden_cabinet", "cabinet top drawer open", [](const mjModel* m, mjData* d) {
                      SetJoint(m, d, "a/top_region/joint", -0.15);
                    }});
-  shots.push_back({"microwave", "microwave door open", [](const mjModel* m, mjData* d) {
-                     SetJoint(m, d, "a/door", -1.7);
-                   }});
-  shots.push_back({"flat_stove", "stove on", [](const mjModel* m, mjData* d) {
-                     SetJoint(m, d, "a/knob", 1.2);
-                   }});
+  shots.push_back({"microwave", "microwave door open",
+                   [](const mjModel* m, mjData* d) { SetJoint(m, d, "a/door", -1.7); }});
+  shots.push_back({"flat_stove", "stove on",
+                   [](const mjModel* m, mjData* d) { SetJoint(m, d, "a/knob", 1.2); }});
   const int cols = 8;
   const int rows = (static_cast<int>(shots.size()) + cols - 1) / cols;
   ImageU8 sheet;

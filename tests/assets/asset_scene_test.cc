@@ -107,8 +107,7 @@ TEST_P(SceneLayout, SettlesUnderComposedSceneAndRenders) {
                          it.yaw};
     frags.push_back(BuildAsset(it.category, it.instance, pose));
   }
-  auto model = Model::FromXmlString(ComposeSceneXml({layout.arena, 224, 224}, frags),
-                                    layout.name);
+  auto model = Model::FromXmlString(ComposeSceneXml({layout.arena, 224, 224}, frags), layout.name);
   Env env(model);
   env.Reset(env.DefaultState());
   mjData* d = env.mutable_data();
@@ -123,7 +122,7 @@ TEST_P(SceneLayout, SettlesUnderComposedSceneAndRenders) {
     start.push_back({p[0], p[1], p[2]});
   }
   Action hold{};
-  hold[6] = -1;  // gripper open
+  hold[6] = -1;                   // gripper open
   for (int i = 0; i < 20; ++i) {  // 1 s
     const StepResult r = env.Step(hold);
     ASSERT_TRUE(r.ok) << r.failure_reason;
@@ -141,8 +140,7 @@ TEST_P(SceneLayout, SettlesUnderComposedSceneAndRenders) {
   }
   const ImageU8 img = env.renderer().Render(d, kAgentviewCamera);
   const char* dir = std::getenv("FORESIGHT_ASSET_SCENES");
-  WritePng(std::string(dir ? dir : ::testing::TempDir().c_str()) + "/scene_" + layout.name +
-               ".png",
+  WritePng(std::string(dir ? dir : ::testing::TempDir().c_str()) + "/scene_" + layout.name + ".png",
            img);
 }
 

@@ -20,16 +20,30 @@ std::string MinimalSceneXml(const std::vector<XmlFragment>& fragments,
   }
   return "<mujoco model=\"asset_test\">\n"
          "<compiler angle=\"radian\" autolimits=\"true\"/>\n"
-         "<option timestep=\"0.002\" integrator=\"" + integrator + "\"/>\n"
+         "<option timestep=\"0.002\" integrator=\"" +
+         integrator +
+         "\"/>\n"
          "<size nconmax=\"300\" njmax=\"1000\"/>\n"
-         "<default>\n" + defaults + "</default>\n"
-         "<asset>\n" + assets + "</asset>\n"
+         "<default>\n" +
+         defaults +
+         "</default>\n"
+         "<asset>\n" +
+         assets +
+         "</asset>\n"
          "<worldbody>\n"
          "<geom name=\"ground\" type=\"plane\" size=\"2 2 0.1\" friction=\"0.6 0.005 0.0001\"/>\n"
-         "<light pos=\"0 0 3\" dir=\"0 0 -1\"/>\n" + world + "</worldbody>\n"
-         "<contact>\n" + contacts + "</contact>\n"
-         "<equality>\n" + equality + "</equality>\n"
-         "<sensor>\n" + sensors + "</sensor>\n"
+         "<light pos=\"0 0 3\" dir=\"0 0 -1\"/>\n" +
+         world +
+         "</worldbody>\n"
+         "<contact>\n" +
+         contacts +
+         "</contact>\n"
+         "<equality>\n" +
+         equality +
+         "</equality>\n"
+         "<sensor>\n" +
+         sensors +
+         "</sensor>\n"
          "</mujoco>\n";
 }
 
