@@ -23,9 +23,9 @@ struct Row {
 const std::vector<Row>& Registry() {
   static const std::vector<Row> rows = {
       // Containers and tableware.
-      {{"akita_black_bowl", false, 0.0535, 0.051, 0, {}}, assets::BuildAkitaBlackBowl},
+      {{"akita_black_bowl", false, 0.0565, 0.051, 0, {}}, assets::BuildAkitaBlackBowl},
       {{"plate", false, 0.069, 0.019, 0, {}}, assets::BuildPlate},
-      {{"glazed_rim_porcelain_ramekin", false, 0.0445, 0.042, 0, {}}, assets::BuildRamekin},
+      {{"glazed_rim_porcelain_ramekin", false, 0.047, 0.042, 0, {}}, assets::BuildRamekin},
       {{"porcelain_mug", false, 0.081, 0.106, 0, {}}, assets::BuildPorcelainMug},
       {{"red_coffee_mug", false, 0.080, 0.125, 0, {}}, assets::BuildRedCoffeeMug},
       {{"white_yellow_mug", false, 0.089, 0.103, 0, {}}, assets::BuildWhiteYellowMug},

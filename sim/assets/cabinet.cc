@@ -81,6 +81,11 @@ void BuildCabinet(AssetWriter& w, const CabinetPaint& paint) {
   // Spec: top_side half-size (0.125, 0.094, 0.0015) at (0.004, 0.016, 0.222).
   w.RegionSite("top_side", {0.125, 0.094, 0.0015}, {0.004, 0.016, 0.222});
   for (const DrawerSpec& d : kDrawers) BuildDrawer(w, d);
+  // Drawers never touch each other (3 mm+ gaps); excluding the pairs saves MuJoCo ~190 box-box
+  // narrow-phase tests per step, since their bounding spheres overlap.
+  w.Exclude("top_region_drawer", "middle_region_drawer");
+  w.Exclude("middle_region_drawer", "bottom_region_drawer");
+  w.Exclude("top_region_drawer", "bottom_region_drawer");
 }
 }  // namespace
 

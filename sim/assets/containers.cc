@@ -54,7 +54,7 @@ void BuildMug(AssetWriter& w, const MugStyle& s) {
   }
   // Collision: base disk, wall ring, handle (kept solid so it shows and can be grasped).
   w.Cylinder(r - 0.002, 0.0045, {0, 0, 0.0045}, "", kCol);
-  w.CollisionRing(16, {r - 0.0025, 0.009}, {r - 0.0025, h}, 0.0025);
+  w.CollisionRing(12, {r - 0.0025, 0.009}, {r - 0.0025, h}, 0.0025);
   const double reach = 0.032;  // handle outer face beyond the body
   const double hz0 = 0.25 * h, hz1 = 0.8 * h;
   w.Box({0.5 * reach, 0.006, 0.005}, {r + 0.5 * reach - 0.002, 0, hz1}, "handle", kSolid);
@@ -86,8 +86,8 @@ void BuildAkitaBlackBowl(AssetWriter& w) {
                  {0, 0.007}},
                 "glaze", 40);
   w.Cylinder(0.030, 0.0035, {0, 0, 0.0035}, "", kCol);
-  w.CollisionRing(16, {0.031, 0.006}, {0.0445, 0.024}, 0.0025);
-  w.CollisionRing(16, {0.0445, 0.024}, {0.0515, 0.051}, 0.0025);
+  w.CollisionRing(12, {0.031, 0.006}, {0.0445, 0.024}, 0.0025);
+  w.CollisionRing(12, {0.0445, 0.024}, {0.0515, 0.051}, 0.0025);
 }
 
 void BuildPlate(AssetWriter& w) {
@@ -108,7 +108,7 @@ void BuildPlate(AssetWriter& w) {
                  {0, 0.0075}},
                 "porcelain", 48);
   w.Cylinder(0.050, 0.00375, {0, 0, 0.00375}, "", kCol);
-  w.CollisionRing(20, {0.050, 0.0065}, {0.0675, 0.0175}, 0.0018);
+  w.CollisionRing(14, {0.050, 0.0065}, {0.0675, 0.0175}, 0.0018);
 }
 
 void BuildRamekin(AssetWriter& w) {
@@ -129,7 +129,7 @@ void BuildRamekin(AssetWriter& w) {
   w.LatheVisual("rim_mesh", {{0.0449, 0.034}, {0.0449, 0.0424}, {0.0401, 0.0424}, {0.0401, 0.034}},
                 "rim", 40);
   w.Cylinder(0.0425, 0.004, {0, 0, 0.004}, "", kCol);
-  w.CollisionRing(16, {0.0425, 0.008}, {0.0425, 0.042}, 0.002);
+  w.CollisionRing(12, {0.0425, 0.008}, {0.0425, 0.042}, 0.002);
 }
 
 void BuildPorcelainMug(AssetWriter& w) {
@@ -180,7 +180,7 @@ void BuildFrypan(AssetWriter& w) {
                  {0, 0.006}},
                 "iron", 48);
   w.Cylinder(0.088, 0.003, {0, 0, 0.003}, "", kCol);
-  w.CollisionRing(24, {0.0885, 0.006}, {0.1, 0.045}, 0.002);
+  w.CollisionRing(16, {0.0885, 0.006}, {0.1, 0.045}, 0.002);
   const double pitch = 0.17;  // handle rises away from the pan
   w.Box({0.077, 0.012, 0.006}, {-0.176, 0, 0.043}, "handle", kSolid, QuatY(pitch));
 }

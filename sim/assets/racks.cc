@@ -28,8 +28,8 @@ void BuildWineRack(AssetWriter& w) {
   // Funnel cup (inner radius 2.6 cm at the floor around the 2.15 cm bottle, 3.8 cm at the top)
   // that centres a bottle lowered roughly above it, and an upper collar limiting its lean.
   w.OpenBody("holder", {0, cup_y, 0});
-  w.CollisionRing(12, {0.030, shelf_z}, {0.042, shelf_z + 0.035}, 0.004, 0.0, kSolid, "dark");
-  w.CollisionRing(12, {0.040, 0.295}, {0.040, 0.31}, 0.004, 0.0, kSolid, "dark");
+  w.CollisionRing(10, {0.030, shelf_z}, {0.042, shelf_z + 0.035}, 0.004, 0.0, kSolid, "dark");
+  w.CollisionRing(8, {0.040, 0.295}, {0.040, 0.31}, 0.004, 0.0, kSolid, "dark");
   for (double x : {-0.078, 0.078}) w.Box({0.032, 0.008, 0.006}, {x, 0, 0.3025}, "dark");
   w.CloseBody();
   const Quat slope = QuatX(-62.0 * M_PI / 180.0);
