@@ -1,0 +1,53 @@
+#include "policy/schedulers/foresight/foresight.h"
+
+#include "policy/schedulers/vlash/vlash.h"
+
+namespace foresight {
+
+ForesightScheduler::Config ForesightScheduler::ParseConfig(const YamlFields& f) {
+  f.RejectUnknown({"exec_horizon", "denoise_steps"});
+  Config c;
+  c.exec_horizon = f.Get<int>("exec_horizon", c.exec_horizon);
+  FS_CHECK(c.exec_horizon >= 0, f.Where("exec_horizon"), ": must be >= 0, got ", c.exec_horizon);
+  c.denoise_steps = CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps),
+                                        f.Where("denoise_steps"));
+  return c;
+}
+
+std::unique_ptr<Scheduler> ForesightScheduler::Create(const Config& config, Policy& policy) {
+  return std::unique_ptr<Scheduler>(new ForesightScheduler(config, policy));
+}
+
+ForesightScheduler::ForesightScheduler(const Config& config, Policy& policy)
+    : ChunkScheduler(policy), config_(config) {
+  FS_CHECK(caps().future_correction, "foresight: the policy has no future correction module");
+}
+
+void ForesightScheduler::OnReset() {
+  exec_horizon_ =
+      FutureAlignedExecHorizon(config_.exec_horizon, chunk_len(), latency().latency_steps, name());
+}
+
+PlacedChunk ForesightScheduler::Compute(std::int64_t step, const RequestPlan& plan,
+                                        const ActionChunk& committed, ObservationSource& obs) {
+  const Observation& o = obs.Full();
+  auto prefix = policy().EncodePrefix(o, ctx().prompt);
+  FuturePrediction future = policy().PredictFuture(*prefix, o.proprio, committed);
+  FS_CHECK(future.tokens != nullptr, "foresight: PredictFuture returned no tokens");
+  DenoiseRequest req;
+  req.noise_seed = NextNoiseSeed();
+  req.num_steps = config_.denoise_steps;
+  req.future = future.tokens.get();
+  PlacedChunk c;
+  c.actions = policy().Denoise(*prefix, req);
+  mutable_stats().vlm_calls += 1;
+  mutable_stats().correction_calls += 1;
+  mutable_stats().expert_calls += 1;
+  c.start_step = step + plan.latency_steps;
+  c.usable_end = c.start_step + chunk_len();
+  c.obs_step = step;
+  c.confidence = future.confidence;
+  return c;
+}
+
+}  // namespace foresight

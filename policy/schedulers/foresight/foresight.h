@@ -1,0 +1,50 @@
+// foresight: Jetson-PI's foresight-aligned asynchronous correction (FAAC, no scheduling).
+//
+// Timing (H = 10, Delta = 3, exec_horizon s = H):
+//
+//   step     0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 ...
+//   chunk A  . . . 0 1 2 3 4 5 6 7  8  9
+//   chunk B                                0  1  2  3  4 ...
+//   request  o A                o B
+//   lands          ^A                      ^B
+//
+// The request at step t: EncodePrefix(o_t) (the VLM), PredictFuture(prefix, q_t, committed
+// band a_t .. a_{t+Delta-1}) (the correction module: the compressed VLM state at t + Delta and
+// its confidence kappa), Denoise(prefix, future tokens): a chunk that starts at t + Delta, so
+// nothing is dropped. Latency Delta covers all three. Trigger as vlash: when Delta + (H - s)
+// usable actions remain. Each step's confidence is the kappa of the chunk in use.
+#ifndef FORESIGHT_POLICY_SCHEDULERS_FORESIGHT_FORESIGHT_H_
+#define FORESIGHT_POLICY_SCHEDULERS_FORESIGHT_FORESIGHT_H_
+
+#include <memory>
+
+#include "core/yaml_fields.h"
+#include "policy/schedulers/chunk_scheduler.h"
+
+namespace foresight {
+
+class ForesightScheduler final : public ChunkScheduler {
+ public:
+  struct Config {
+    int exec_horizon = 0;    // s: actions executed per chunk; 0 = H
+    int denoise_steps = 10;  // flow-matching Euler steps per Denoise
+  };
+  static Config ParseConfig(const YamlFields& fields);
+  static std::unique_ptr<Scheduler> Create(const Config& config, Policy& policy);
+  std::string name() const override { return "foresight"; }
+
+ private:
+  ForesightScheduler(const Config& config, Policy& policy);
+  void OnReset() override;
+  int TriggerRemaining(const RequestPlan& plan) const override {
+    return plan.latency_steps + chunk_len() - exec_horizon_;
+  }
+  PlacedChunk Compute(std::int64_t step, const RequestPlan& plan, const ActionChunk& committed,
+                      ObservationSource& obs) override;
+  Config config_;
+  int exec_horizon_ = 0;
+};
+
+}  // namespace foresight
+
+#endif  // FORESIGHT_POLICY_SCHEDULERS_FORESIGHT_FORESIGHT_H_
