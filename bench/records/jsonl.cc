@@ -1,0 +1,85 @@
+#include "bench/records/jsonl.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace foresight {
+
+EpisodeLog ReadEpisodeLog(const std::string& path) {
+  EpisodeLog log;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    FS_CHECK(!std::filesystem::exists(path), path, ": cannot be read");
+    return log;
+  }
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  size_t pos = 0;
+  int line_no = 0;
+  while (pos < text.size()) {
+    ++line_no;
+    const size_t nl = text.find('\n', pos);
+    const bool complete = nl != std::string::npos;
+    const std::string line = text.substr(pos, complete ? nl - pos : std::string::npos);
+    const std::string where = StrCat(path, ":", line_no);
+    const size_t next = complete ? nl + 1 : text.size();
+    if (line.find_first_not_of(" \t\r") == std::string::npos) {
+      pos = next;
+      if (complete) log.valid_bytes = static_cast<long long>(pos);
+      continue;
+    }
+    nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
+    if (j.is_discarded()) {
+      FS_CHECK(!complete, where, ": not valid JSON");
+      log.truncated_tail = true;  // an interrupted write: the episode will be rerun
+      break;
+    }
+    EpisodeRecord rec = EpisodeRecordFromJson(j, where);
+    const std::string key = EpisodeKey(rec);
+    FS_CHECK(log.completed.insert(key).second, where, ": duplicate episode ", key);
+    log.records.push_back(std::move(rec));
+    pos = next;
+    // a whole object that lost only its newline is kept; the writer restores the newline
+    log.valid_bytes = static_cast<long long>(pos);
+  }
+  return log;
+}
+
+EpisodeLogWriter::EpisodeLogWriter(const std::string& path) : path_(path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  if (p.has_parent_path()) fs::create_directories(p.parent_path());
+  bool needs_newline = false;
+  if (fs::exists(p)) {
+    const EpisodeLog log = ReadEpisodeLog(path);
+    const auto size = static_cast<long long>(fs::file_size(p));
+    if (log.valid_bytes < size) {
+      fs::resize_file(p, static_cast<std::uintmax_t>(log.valid_bytes));  // drop the partial line
+    }
+    if (log.valid_bytes > 0) {
+      std::ifstream in(path, std::ios::binary);
+      in.seekg(log.valid_bytes - 1);
+      needs_newline = in.get() != '\n';
+    }
+  }
+  file_ = std::fopen(path.c_str(), "ab");
+  FS_CHECK(file_ != nullptr, path, ": cannot be opened for appending");
+  if (needs_newline) std::fputc('\n', file_);
+}
+
+EpisodeLogWriter::~EpisodeLogWriter() {
+  if (file_ != nullptr) std::fclose(file_);
+}
+
+void EpisodeLogWriter::Append(const EpisodeRecord& rec) {
+  const std::string line = ToJson(rec).dump() + "\n";
+  FS_CHECK(std::fwrite(line.data(), 1, line.size(), file_) == line.size() &&
+               std::fflush(file_) == 0,
+           path_, ": write failed");
+}
+
+}  // namespace foresight

@@ -1,0 +1,50 @@
+// Append-only JSON Lines storage of episode records, safe to interrupt.
+//
+// A sweep appends one line per finished episode and flushes it, so a crash loses at most the
+// episode being written. On resume, ReadEpisodeLog() returns the completed episodes and their
+// keys (skip those), ignoring a truncated last line, and EpisodeLogWriter cuts that partial line
+// off before appending so the file stays valid JSONL.
+#ifndef FORESIGHT_BENCH_RECORDS_JSONL_H_
+#define FORESIGHT_BENCH_RECORDS_JSONL_H_
+
+#include <cstdio>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "bench/records/episode_record.h"
+
+namespace foresight {
+
+struct EpisodeLog {
+  std::vector<EpisodeRecord> records;  // in file order
+  std::set<std::string> completed;     // EpisodeKey of every record
+  bool truncated_tail = false;         // the last line was incomplete and was ignored
+  long long valid_bytes = 0;           // length of the file's complete-lines prefix
+};
+
+// Reads `path`; a missing file gives an empty log. A last line without its newline that does
+// not parse is an interrupted write and is ignored; any other bad line throws foresight::Error
+// naming "<path>:<line>". Duplicate keys throw too (a sweep must never repeat an episode).
+EpisodeLog ReadEpisodeLog(const std::string& path);
+
+class EpisodeLogWriter {
+ public:
+  // Opens `path` for appending (creating it and its parent folder), first cutting off a
+  // truncated last line. Throws foresight::Error if it cannot.
+  explicit EpisodeLogWriter(const std::string& path);
+  ~EpisodeLogWriter();
+  EpisodeLogWriter(const EpisodeLogWriter&) = delete;
+  EpisodeLogWriter& operator=(const EpisodeLogWriter&) = delete;
+
+  // Writes one line and flushes it to the OS.
+  void Append(const EpisodeRecord& rec);
+
+ private:
+  std::string path_;
+  std::FILE* file_ = nullptr;
+};
+
+}  // namespace foresight
+
+#endif  // FORESIGHT_BENCH_RECORDS_JSONL_H_

@@ -1,0 +1,182 @@
+#include "bench/records/table.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+#include <sstream>
+#include <tuple>
+
+#include "bench/records/wilson.h"
+
+namespace foresight {
+namespace {
+
+std::string Fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), format, v);
+  return buf;
+}
+
+// Everything the renderers need, grouped once.
+struct TableModel {
+  std::vector<std::string> suites;
+  std::vector<std::string> columns;  // method columns, Sync excluded
+  std::vector<int> deltas;
+  std::map<std::tuple<std::string, std::string, int>, TableCell> cells;
+  std::map<std::string, TableCell> sync;
+
+  const TableCell* Cell(const std::string& s, const std::string& c, int d) const {
+    auto it = cells.find({s, c, d});
+    return it == cells.end() ? nullptr : &it->second;
+  }
+  // Mean over Delta of the cell rates with episodes; pooled counts. Returns false if none.
+  bool Average(const std::string& s, const std::string& c, double& mean, TableCell& pooled) const {
+    double sum = 0;
+    int n = 0;
+    pooled = TableCell{};
+    for (int d : deltas) {
+      const TableCell* cell = Cell(s, c, d);
+      if (cell == nullptr || cell->episodes == 0) continue;
+      sum += cell->rate();
+      ++n;
+      pooled.episodes += cell->episodes;
+      pooled.successes += cell->successes;
+    }
+    mean = n == 0 ? 0.0 : sum / n;
+    return n > 0;
+  }
+};
+
+void AddUnique(std::vector<std::string>& v, const std::string& x) {
+  if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+}
+
+TableModel Build(const std::vector<EpisodeRecord>& records, const TableOptions& opt) {
+  TableModel m;
+  std::set<int> deltas;
+  std::vector<std::string> seen;
+  for (const EpisodeRecord& r : records) {
+    AddUnique(m.suites, r.suite);
+    TableCell* cell;
+    if (r.method == opt.sync_method) {
+      cell = &m.sync[r.suite];
+    } else {
+      const std::string col = MethodColumn(r);
+      AddUnique(seen, col);
+      deltas.insert(r.latency_steps);
+      cell = &m.cells[{r.suite, col, r.latency_steps}];
+    }
+    ++cell->episodes;
+    cell->successes += r.success ? 1 : 0;
+  }
+  m.deltas.assign(deltas.begin(), deltas.end());
+  if (opt.methods.empty()) {
+    m.columns = seen;
+  } else {
+    // the requested order, then any column of a listed method (theta variants) in seen order
+    for (const std::string& method : opt.methods) {
+      for (const std::string& col : seen) {
+        if (col == method || col.rfind(method + "@", 0) == 0) AddUnique(m.columns, col);
+      }
+    }
+  }
+  return m;
+}
+
+std::string Label(const std::string& column, const TableOptions& opt) {
+  const size_t at = column.find('@');
+  const std::string base = column.substr(0, at);
+  auto it = opt.labels.find(base);
+  std::string label = it == opt.labels.end() ? base : it->second;
+  if (at != std::string::npos) label += " " + column.substr(at + 1);
+  return label;
+}
+
+std::string MdCell(const TableCell* cell, const TableOptions& opt) {
+  if (cell == nullptr || cell->episodes == 0) return "-";
+  std::string s = Fmt("%.1f", 100.0 * cell->rate());
+  if (opt.show_counts) s += " (" + std::to_string(cell->episodes) + ")";
+  return s;
+}
+
+}  // namespace
+
+std::string MethodColumn(const EpisodeRecord& rec) {
+  if (!rec.theta) return rec.method;
+  return rec.method + "@theta=" + Fmt("%g", *rec.theta);
+}
+
+std::string RenderTableMarkdown(const std::vector<EpisodeRecord>& records,
+                                const TableOptions& opt) {
+  const TableModel m = Build(records, opt);
+  std::ostringstream os;
+  os << "| Δ |";
+  for (const auto& s : m.suites) {
+    for (const auto& c : m.columns) os << " " << s << " " << Label(c, opt) << " |";
+  }
+  os << "\n|---|";
+  for (size_t i = 0; i < m.suites.size() * m.columns.size(); ++i) os << "---|";
+  os << "\n";
+  if (!m.sync.empty()) {
+    os << "| Sync |";
+    for (const auto& s : m.suites) {
+      auto it = m.sync.find(s);
+      for (size_t k = 0; k < m.columns.size(); ++k) {
+        os << " " << (k == 0 ? MdCell(it == m.sync.end() ? nullptr : &it->second, opt) : "")
+           << " |";
+      }
+    }
+    os << "\n";
+  }
+  for (int d : m.deltas) {
+    os << "| " << d << " |";
+    for (const auto& s : m.suites) {
+      for (const auto& c : m.columns) os << " " << MdCell(m.Cell(s, c, d), opt) << " |";
+    }
+    os << "\n";
+  }
+  os << "| Avg |";
+  for (const auto& s : m.suites) {
+    for (const auto& c : m.columns) {
+      double mean;
+      TableCell pooled;
+      os << " " << (m.Average(s, c, mean, pooled) ? Fmt("%.1f", 100.0 * mean) : "-") << " |";
+    }
+  }
+  os << "\n";
+  if (opt.show_counts) os << "\nSuccess rate in %; (n) = episodes per cell.\n";
+  return os.str();
+}
+
+std::string RenderTableCsv(const std::vector<EpisodeRecord>& records, const TableOptions& opt) {
+  const TableModel m = Build(records, opt);
+  std::ostringstream os;
+  os << "suite,method,latency_steps,episodes,successes,success_rate,wilson_low,wilson_high\n";
+  auto row = [&](const std::string& s, const std::string& method, const std::string& delta,
+                 long long n, long long k, double rate) {
+    const Interval ci = WilsonInterval(k, n);
+    os << s << "," << method << "," << delta << "," << n << "," << k << ","
+       << Fmt("%.6f", rate) << "," << Fmt("%.6f", ci.low) << "," << Fmt("%.6f", ci.high)
+       << "\n";
+  };
+  for (const auto& s : m.suites) {
+    auto it = m.sync.find(s);
+    if (it != m.sync.end()) {
+      row(s, opt.sync_method, "sync", it->second.episodes, it->second.successes,
+          it->second.rate());
+    }
+    for (const auto& c : m.columns) {
+      for (int d : m.deltas) {
+        const TableCell* cell = m.Cell(s, c, d);
+        if (cell != nullptr) row(s, c, std::to_string(d), cell->episodes, cell->successes,
+                                 cell->rate());
+      }
+      double mean;
+      TableCell pooled;
+      if (m.Average(s, c, mean, pooled)) row(s, c, "avg", pooled.episodes, pooled.successes, mean);
+    }
+  }
+  return os.str();
+}
+
+}  // namespace foresight
