@@ -1,6 +1,7 @@
 // Properties every registered scheduler must have, checked for each registry name.
 #include <gtest/gtest.h>
 
+#include "policy/schedulers/lazy_observation.h"
 #include "tests/schedulers/test_world.h"
 
 namespace foresight::testing {
@@ -52,6 +53,16 @@ TEST_P(Conformance, ZeroLatencyReproducesSyncHalfHorizon) {
   EXPECT_EQ(other.actions, sync.actions);
 }
 
+// Default configs at zero latency: every scheduler's default execution horizon becomes H
+// (naive_async / rtc: H - Delta; foresight_sched: continuous falls back to H).
+TEST_P(Conformance, ZeroLatencyDefaultsReproduceSyncWithReplanH) {
+  if (GetParam() == "sync") GTEST_SKIP() << "sync's default replan_steps is openpi's 5";
+  const LatencyModel zero = MakeLatencyModel(0);
+  const Trace sync = RunEpisode("sync", WithHorizon("sync", 10), zero, 64, 13);
+  const Trace other = RunEpisode(GetParam(), "", zero, 64, 13);
+  EXPECT_EQ(other.actions, sync.actions);
+}
+
 TEST_P(Conformance, CommittedActionsAreNeverOverwritten) {
   for (int delta = 1; delta <= 9; ++delta) {
     const Trace tr = RunEpisode(GetParam(), "", MakeLatencyModel(delta), 80, 3);
@@ -84,6 +95,28 @@ TEST_P(Conformance, RejectsUnknownConfigKeys) {
 
 INSTANTIATE_TEST_SUITE_P(AllSchedulers, Conformance, ::testing::ValuesIn(SchedulerNames()),
                          [](const auto& info) { return info.param; });
+
+TEST(LazyObservation, RendersAtMostOncePerStep) {
+  int renders = 0;
+  LazyObservation obs(
+      [&] {
+        ++renders;
+        Observation o;
+        o.proprio[0] = 1.5;
+        return o;
+      },
+      [] { return Proprio{2.5}; });
+  EXPECT_EQ(obs.CurrentProprio()[0], 2.5);
+  EXPECT_EQ(renders, 0);
+  obs.Full();
+  obs.Full();
+  EXPECT_EQ(renders, 1);
+  EXPECT_EQ(obs.CurrentProprio()[0], 1.5);
+  obs.BeginStep();
+  obs.Full();
+  EXPECT_EQ(renders, 2);
+  EXPECT_EQ(obs.renders(), 2);
+}
 
 TEST(Registry, UnknownNameListsKnownOnes) {
   ScriptedPolicy policy;

@@ -1,12 +1,11 @@
 // foresight: Jetson-PI's foresight-aligned asynchronous correction (FAAC, no scheduling).
 //
-// Timing (H = 10, Delta = 3, exec_horizon s = H):
+// Timing (H = 10, Delta = 3, exec_horizon s = H; notation as in sync.h):
 //
-//   step     0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 ...
-//   chunk A  . . . 0 1 2 3 4 5 6 7  8  9
-//   chunk B                                0  1  2  3  4 ...
-//   request  o A                o B
-//   lands          ^A                      ^B
+//   step      0  1  2  3  4  5  6  7  8  9 10 11 12 13 14 15 16 17 18 19
+//   robot     .  .  . A0 A1 A2 A3 A4 A5 A6 A7 A8 A9 B0 B1 B2 B3 B4 B5 B6
+//   request   F                             F
+//   lands             ^A                            ^B
 //
 // The request at step t: EncodePrefix(o_t) (the VLM), PredictFuture(prefix, q_t, committed
 // band a_t .. a_{t+Delta-1}) (the correction module: the compressed VLM state at t + Delta and

@@ -1,12 +1,13 @@
 // foresight_sched: foresight + confidence-based scheduling (Jetson-PI, Algorithm 1).
 //
-// Timing (H = 10, Delta = 6, Delta_ae = 2, continuous mode; F = full request with the VLM,
-// E = expert-only request; kappa decides after each chunk lands):
+// Timing (H = 10, Delta = 6, Delta_ae = 2, theta = -0.5, continuous; F = full request with the
+// VLM, E = expert-only request; kappa of A..E = -0.2, -0.9, -0.1, -0.3, -0.2, but the first
+// decision uses the initial 0.0; notation as in sync.h):
 //
-//   step     0 .. 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 ...
-//   robot    . .. . A A B B C  C  C  C  C  C  D  D  D ...
-//   request  F      E   E   F(kappa<=theta)       E
-//   lands           ^A  ^B  ^C                ^D
+//   step      0  1  2  3  4  5  6  7  8  9 10 11 12 13 14 15 16 17 18 19
+//   robot     .  .  .  .  .  . A0 A1 B0 B1 B2 B3 B4 B5 C0 C1 D0 D1 E0 E1
+//   request   F                 E     F                 E     E     E
+//   lands                      ^A    ^B                ^C    ^D    ^E
 //
 // After a chunk lands (and at the start, with c = initial_confidence = 0.0, as the paper's
 // "large" initial confidence), the next request is decided from the confidence c of the latest
@@ -22,8 +23,8 @@
 // threshold_mode "absolute" (the paper: c > theta, theta < 0) or "relative" (Jetson-PI's code:
 // skip while c >= kappa_0 - kappa_delta, kappa_0 the confidence right after the last VLM call).
 // A skip is taken only if it is faster (Delta_ae < Delta; at Delta <= 1 there is nothing to
-// save, so with Delta = 0 this equals foresight and sync) and, if max_expert_rounds > 0, at
-// most that many times in a row.
+// save, so with Delta = 0 it equals foresight and sync with replan_steps = H) and, if
+// max_expert_rounds > 0, at most that many times in a row.
 // exec_horizon 0 = continuous (the paper's loop): the next request is issued as soon as a chunk
 // lands, so a chunk executes as many actions as the next request's latency (with latency 0:
 // the whole chunk); exec_horizon s > 0 triggers as foresight.

@@ -1,13 +1,12 @@
 // naive_async: SmolVLA-style asynchronous inference; the new chunk replaces the old one and its
 // stale first Delta actions are dropped.
 //
-// Timing (H = 10, Delta = 3, exec_horizon s = H - Delta = 7; chunk indices executed):
+// Timing (H = 10, Delta = 3, exec_horizon s = H - Delta = 7; notation as in sync.h):
 //
-//   step     0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 ...
-//   chunk A  . . . 3 4 5 6 7 8 9                         (first request blocks: 3 pauses)
-//   chunk B                    3  4  5  6  7  8  9
-//   request  o A          o B                  o C
-//   lands          ^A                ^B                 ^C
+//   step      0  1  2  3  4  5  6  7  8  9 10 11 12 13 14 15 16 17 18 19
+//   robot     .  .  . A3 A4 A5 A6 A7 A8 A9 B3 B4 B5 B6 B7 B8 B9 C3 C4 C5
+//   request   F                    F                    F
+//   lands             ^A                   ^B                   ^C
 //
 // A chunk predicted from the observation of step t is aligned to t (index i is meant for step
 // t + i); it lands at t + Delta, so indices 0 .. Delta-1 are stale and skipped. The next request

@@ -1,7 +1,12 @@
 // rtc: Real-Time Chunking (Black et al. 2025): naive_async's schedule, with the new chunk
 // inpainted toward the actions the previous chunk has for the same steps.
 //
-// Timing (H = 10, Delta = d = 2, exec_horizon s = 5; the request at step t uses o_t):
+// Timing (H = 10, Delta = d = 2, exec_horizon s = 5; notation as in sync.h):
+//
+//   step      0  1  2  3  4  5  6  7  8  9 10 11 12 13 14 15 16 17 18 19
+//   robot     .  . A2 A3 A4 A5 A6 B2 B3 B4 B5 B6 C2 C3 C4 C5 C6 D2 D3 D4
+//   request   F              F              F              F
+//   lands          ^A             ^B             ^C             ^D
 //
 //   new chunk index i   0 1 | 2 3 4 | 5 6 7 8 9
 //   absolute step       t ..  t+2 ..  t+5 ...

@@ -1,12 +1,12 @@
 // sync: synchronous inference, the robot waits for every chunk (openpi's LIBERO evaluation).
 //
-// Timing (H = 10, replan_steps = 5, Delta = 2; o = observation + request, . = hold/pause,
-// digits = chunk index executed):
+// Timing (H = 10, replan_steps = 5, Delta = 2; F = request with the observation of that step,
+// ^X = chunk X lands, Xi = index i of chunk X executed, . = hold action (a pause)):
 //
-//   step    0 1 2 3 4 5 6 7 8 9 10 11 12 13 ...
-//   robot   . . 0 1 2 3 4 . . 0  1  2  3  4 ...
-//   request o           o
-//   lands       ^             ^
+//   step      0  1  2  3  4  5  6  7  8  9 10 11 12 13 14 15 16 17 18 19
+//   robot     .  . A0 A1 A2 A3 A4  .  . B0 B1 B2 B3 B4  .  . C0 C1 C2 C3
+//   request   F                    F                    F
+//   lands          ^A                   ^B                   ^C
 //
 // At step t the chunk in use has executed replan_steps actions (or there is none): the policy
 // is asked with the observation of t. The robot sends hold actions (zero motion, gripper

@@ -1,13 +1,12 @@
 // vlash: future-state-aware asynchronous inference (Tang et al. 2025): the state-conditioned
 // policy is given the robot state at which its chunk will start executing.
 //
-// Timing (H = 10, Delta = 3, exec_horizon s = H; chunk indices executed):
+// Timing (H = 10, Delta = 3, exec_horizon s = H; notation as in sync.h):
 //
-//   step     0 1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 ...
-//   chunk A  . . . 0 1 2 3 4 5 6 7  8  9
-//   chunk B                                0  1  2  3  4 ...
-//   request  o A                o B (state = q_10 + a_10 + a_11 + a_12)
-//   lands          ^A                      ^B
+//   step      0  1  2  3  4  5  6  7  8  9 10 11 12 13 14 15 16 17 18 19
+//   robot     .  .  . A0 A1 A2 A3 A4 A5 A6 A7 A8 A9 B0 B1 B2 B3 B4 B5 B6
+//   request   F                             F
+//   lands             ^A                            ^B
 //
 // The request at step t encodes o_t, estimates the state at t + Delta from q_t and the
 // committed band (EstimateFutureProprio) and asks for a chunk that starts at t + Delta: no
