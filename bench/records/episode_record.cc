@@ -1,10 +1,24 @@
 #include "bench/records/episode_record.h"
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
+#include <type_traits>
 
 #include "core/error.h"
 
 namespace foresight {
+namespace {
+
+// JSON has no NaN or infinity: write them as null, read null back as NaN.
+nlohmann::json Num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json NumVec(const std::vector<double>& v) {
+  nlohmann::json a = nlohmann::json::array();
+  for (double x : v) a.push_back(Num(x));
+  return a;
+}
+
+}  // namespace
 
 void FillFromStats(const SchedulerStats& s, double control_hz, EpisodeRecord& rec) {
   FS_CHECK(control_hz > 0, "FillFromStats: control_hz must be > 0, got ", control_hz);
@@ -48,32 +62,47 @@ nlohmann::json ToJson(const EpisodeRecord& r) {
   j["success"] = r.success;
   j["steps"] = r.steps;
   j["failure_reason"] = r.failure_reason;
-  j["wall_time_s"] = r.wall_time_s;
+  j["wall_time_s"] = Num(r.wall_time_s);
   j["vlm_calls"] = r.vlm_calls;
   j["expert_calls"] = r.expert_calls;
   j["correction_calls"] = r.correction_calls;
   j["pause_steps"] = r.pause_steps;
   j["chunk_switches"] = r.chunk_switches;
-  j["mean_confidence"] = r.mean_confidence;
-  j["step_confidence"] = r.step_confidence;
+  j["mean_confidence"] = Num(r.mean_confidence);
+  j["step_confidence"] = NumVec(r.step_confidence);
   j["vlm_call_steps"] = r.vlm_call_steps;
-  j["reaction_steps"] = r.reaction_steps;
-  j["request_age_steps"] = r.request_age_steps;
-  j["control_hz"] = r.control_hz;
-  j["reaction_ms"] = r.reaction_ms;
-  j["effective_control_hz"] = r.effective_control_hz;
+  j["reaction_steps"] = Num(r.reaction_steps);
+  j["request_age_steps"] = Num(r.request_age_steps);
+  j["control_hz"] = Num(r.control_hz);
+  j["reaction_ms"] = Num(r.reaction_ms);
+  j["effective_control_hz"] = Num(r.effective_control_hz);
   return j;
 }
 
 namespace {
+// A number, or NaN for null; throws Error naming the field otherwise.
+double AsDouble(const nlohmann::json& v, const std::string& where, const char* key) {
+  if (v.is_null()) return std::numeric_limits<double>::quiet_NaN();
+  FS_CHECK(v.is_number(), where, ": field '", key, "' must be a number, got ", v.dump());
+  return v.get<double>();
+}
+
 template <typename T>
 void Read(const nlohmann::json& j, const char* key, const std::string& where, T& out) {
   auto it = j.find(key);
   FS_CHECK(it != j.end(), where, ": field '", key, "' is missing");
-  try {
-    out = it->get<T>();
-  } catch (const nlohmann::json::exception&) {
-    throw Error(StrCat(where, ": field '", key, "' has the wrong type: ", it->dump()));
+  if constexpr (std::is_same_v<T, double>) {
+    out = AsDouble(*it, where, key);
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    FS_CHECK(it->is_array(), where, ": field '", key, "' must be an array");
+    out.clear();
+    for (const auto& x : *it) out.push_back(AsDouble(x, where, key));
+  } else {
+    try {
+      out = it->get<T>();
+    } catch (const nlohmann::json::exception&) {
+      throw Error(StrCat(where, ": field '", key, "' has the wrong type: ", it->dump()));
+    }
   }
 }
 }  // namespace

@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "core/error.h"
 
@@ -15,36 +14,29 @@ EpisodeLog ReadEpisodeLog(const std::string& path) {
     FS_CHECK(!std::filesystem::exists(path), path, ": cannot be read");
     return log;
   }
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
-  size_t pos = 0;
-  int line_no = 0;
-  while (pos < text.size()) {
-    ++line_no;
-    const size_t nl = text.find('\n', pos);
-    const bool complete = nl != std::string::npos;
-    const std::string line = text.substr(pos, complete ? nl - pos : std::string::npos);
+  // streamed line by line: a full sweep's log is large
+  std::string line;
+  long long offset = 0;
+  for (int line_no = 1; std::getline(in, line); ++line_no) {
+    const bool complete = !in.eof();  // getline stopped at a newline, not at the file's end
+    offset += static_cast<long long>(line.size()) + (complete ? 1 : 0);
     const std::string where = StrCat(path, ":", line_no);
-    const size_t next = complete ? nl + 1 : text.size();
     if (line.find_first_not_of(" \t\r") == std::string::npos) {
-      pos = next;
-      if (complete) log.valid_bytes = static_cast<long long>(pos);
+      if (complete) log.valid_bytes = offset;
       continue;
     }
     nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
     if (j.is_discarded()) {
       FS_CHECK(!complete, where, ": not valid JSON");
-      log.truncated_tail = true;  // an interrupted write: the episode will be rerun
+      log.truncated_tail = true;  // an interrupted write: that episode will be rerun
       break;
     }
     EpisodeRecord rec = EpisodeRecordFromJson(j, where);
     const std::string key = EpisodeKey(rec);
     FS_CHECK(log.completed.insert(key).second, where, ": duplicate episode ", key);
     log.records.push_back(std::move(rec));
-    pos = next;
     // a whole object that lost only its newline is kept; the writer restores the newline
-    log.valid_bytes = static_cast<long long>(pos);
+    log.valid_bytes = offset;
   }
   return log;
 }
@@ -77,9 +69,9 @@ EpisodeLogWriter::~EpisodeLogWriter() {
 
 void EpisodeLogWriter::Append(const EpisodeRecord& rec) {
   const std::string line = ToJson(rec).dump() + "\n";
-  FS_CHECK(std::fwrite(line.data(), 1, line.size(), file_) == line.size() &&
-               std::fflush(file_) == 0,
-           path_, ": write failed");
+  FS_CHECK(
+      std::fwrite(line.data(), 1, line.size(), file_) == line.size() && std::fflush(file_) == 0,
+      path_, ": write failed");
 }
 
 }  // namespace foresight

@@ -155,21 +155,19 @@ std::string RenderTableCsv(const std::vector<EpisodeRecord>& records, const Tabl
   auto row = [&](const std::string& s, const std::string& method, const std::string& delta,
                  long long n, long long k, double rate) {
     const Interval ci = WilsonInterval(k, n);
-    os << s << "," << method << "," << delta << "," << n << "," << k << ","
-       << Fmt("%.6f", rate) << "," << Fmt("%.6f", ci.low) << "," << Fmt("%.6f", ci.high)
-       << "\n";
+    os << s << "," << method << "," << delta << "," << n << "," << k << "," << Fmt("%.6f", rate)
+       << "," << Fmt("%.6f", ci.low) << "," << Fmt("%.6f", ci.high) << "\n";
   };
   for (const auto& s : m.suites) {
     auto it = m.sync.find(s);
     if (it != m.sync.end()) {
-      row(s, opt.sync_method, "sync", it->second.episodes, it->second.successes,
-          it->second.rate());
+      row(s, opt.sync_method, "sync", it->second.episodes, it->second.successes, it->second.rate());
     }
     for (const auto& c : m.columns) {
       for (int d : m.deltas) {
         const TableCell* cell = m.Cell(s, c, d);
-        if (cell != nullptr) row(s, c, std::to_string(d), cell->episodes, cell->successes,
-                                 cell->rate());
+        if (cell != nullptr)
+          row(s, c, std::to_string(d), cell->episodes, cell->successes, cell->rate());
       }
       double mean;
       TableCell pooled;

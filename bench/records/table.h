@@ -16,9 +16,11 @@ struct TableOptions {
   // Column order of the other methods; empty = the order they first appear in the records.
   std::vector<std::string> methods;
   // Display names; a method missing here is shown by its registry name.
-  std::map<std::string, std::string> labels = {
-      {"vlash", "VLASH"}, {"rtc", "RTC"}, {"foresight", "Ours"}, {"foresight_sched", "+Sched"},
-      {"naive_async", "Naive"}};
+  std::map<std::string, std::string> labels = {{"vlash", "VLASH"},
+                                               {"rtc", "RTC"},
+                                               {"foresight", "Ours"},
+                                               {"foresight_sched", "+Sched"},
+                                               {"naive_async", "Naive"}};
   bool show_counts = true;  // append "(n)" episode counts to Markdown cells
 };
 

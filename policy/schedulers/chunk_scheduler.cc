@@ -113,15 +113,19 @@ void ChunkScheduler::Land() {
 
 Action ChunkScheduler::Step(std::int64_t step, ObservationSource& obs) {
   FS_CHECK(reset_, name(), ": Step() before Reset()");
-  FS_CHECK(step == next_step_, name(), ": steps must be consecutive from 0; expected ",
-           next_step_, ", got ", step);
+  FS_CHECK(step == next_step_, name(), ": steps must be consecutive from 0; expected ", next_step_,
+           ", got ", step);
   ++next_step_;
   if (pending_ && pending_release_ == step) Land();
-  for (int issued = 0; !pending_ && NeedsRequest(step); ++issued) {
-    // a zero-latency chunk that immediately asks again would loop forever
-    FS_CHECK(issued == 0, name(), ": internal error: repeated request at step ", step);
+  int instant_landings = 0;
+  while (!pending_ && NeedsRequest(step)) {
     Issue(step, obs);
-    if (pending_release_ == step) Land();
+    if (pending_release_ == step) {
+      Land();
+      // a zero-latency chunk that immediately asks again for another would loop forever
+      FS_CHECK(++instant_landings <= 1, name(),
+               ": internal error: repeated zero-latency requests at step ", step);
+    }
   }
   const Action* chunk_action = ChunkActionAt(step);
   Action action;

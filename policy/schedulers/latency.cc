@@ -28,8 +28,7 @@ LatencyModel MakeLatencyModel(int latency_steps, int expert_latency_steps) {
 }
 
 LatencyModel LatencyFromProfile(const LatencyProfile& p, double control_hz) {
-  FS_CHECK(std::isfinite(control_hz) && control_hz > 0, "control_hz must be > 0, got ",
-           control_hz);
+  FS_CHECK(std::isfinite(control_hz) && control_hz > 0, "control_hz must be > 0, got ", control_hz);
   for (double ms : {p.vlm_ms, p.expert_ms, p.correction_ms}) {
     FS_CHECK(std::isfinite(ms) && ms >= 0, "latency profile times must be finite and >= 0 ms, got ",
              ms);

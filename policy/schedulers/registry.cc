@@ -13,12 +13,11 @@ namespace {
 // Binds T::ParseConfig and T::Create into a row.
 template <typename T>
 SchedulerEntry Row(const char* name, const char* summary) {
-  return SchedulerEntry{
-      name, summary,
-      [](const YamlFields& f) -> std::any { return T::ParseConfig(f); },
-      [](const std::any& cfg, Policy& policy) {
-        return T::Create(std::any_cast<const typename T::Config&>(cfg), policy);
-      }};
+  return SchedulerEntry{name, summary,
+                        [](const YamlFields& f) -> std::any { return T::ParseConfig(f); },
+                        [](const std::any& cfg, Policy& policy) {
+                          return T::Create(std::any_cast<const typename T::Config&>(cfg), policy);
+                        }};
 }
 
 }  // namespace
@@ -26,7 +25,8 @@ SchedulerEntry Row(const char* name, const char* summary) {
 const std::vector<SchedulerEntry>& SchedulerRegistry() {
   static const std::vector<SchedulerEntry> kTable = {
       Row<SyncScheduler>("sync", "synchronous: the robot waits Delta steps per chunk"),
-      Row<NaiveAsyncScheduler>("naive_async", "switch to the new chunk, drop its stale first Delta"),
+      Row<NaiveAsyncScheduler>("naive_async",
+                               "switch to the new chunk, drop its stale first Delta"),
       Row<RtcScheduler>("rtc", "real-time chunking: inpaint toward the committed actions"),
       Row<VlashScheduler>("vlash", "condition on the estimated state at t + Delta"),
       Row<ForesightScheduler>("foresight", "correction module predicts the VLM state at t+Delta"),

@@ -40,9 +40,9 @@ class ObservationSource {
 
 // What a scheduler needs to know about one episode.
 struct EpisodeContext {
-  std::string prompt;         // the task's language instruction
-  std::uint64_t seed = 0;     // episode seed; request k uses noise seed SeedFor({seed, k})
-  LatencyModel latency;       // Delta and Delta_ae in control steps
+  std::string prompt;      // the task's language instruction
+  std::uint64_t seed = 0;  // episode seed; request k uses noise seed SeedFor({seed, k})
+  LatencyModel latency;    // Delta and Delta_ae in control steps
 };
 
 // Kind of a policy request.
@@ -57,8 +57,8 @@ struct RequestRecord {
   std::int64_t release_step = 0;  // t + latency: the first step the chunk may be used
   std::int64_t obs_step = 0;      // step of the camera observation behind the chunk
   RequestKind kind = RequestKind::kFull;
-  double confidence = 0.0;        // kappa of its PredictFuture; 0 without a correction call
-  ActionChunk committed;          // actions the robot executes at steps [issue, release)
+  double confidence = 0.0;  // kappa of its PredictFuture; 0 without a correction call
+  ActionChunk committed;    // actions the robot executes at steps [issue, release)
 };
 
 // Counters a scheduler keeps per episode. Per-step vectors have one entry per Step() call.

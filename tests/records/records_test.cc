@@ -1,6 +1,8 @@
 // Episode records: JSON round trip, resumable JSONL, Wilson intervals, Table-1 rendering.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -8,8 +10,6 @@
 #include "bench/records/table.h"
 #include "bench/records/wilson.h"
 #include "core/error.h"
-
-#include <unistd.h>
 
 namespace foresight {
 namespace {
@@ -33,8 +33,8 @@ EpisodeRecord Rec(const std::string& suite, const std::string& method, int delta
 }
 
 std::string TempPath(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("foresight_records_test_" +
-                                                    std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("foresight_records_test_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   return (dir / name).string();
 }
@@ -125,6 +125,34 @@ TEST(Jsonl, ResumesAfterATruncatedLastLine) {
   EXPECT_EQ(Slurp(path), Slurp(clean));
 }
 
+TEST(Jsonl, NonFiniteNumbersSurviveAsNull) {
+  EpisodeRecord r = Rec("s", "foresight", 3, true);
+  r.step_confidence = {std::nan(""), -0.5};
+  r.mean_confidence = std::nan("");
+  const EpisodeRecord back = EpisodeRecordFromJson(nlohmann::json::parse(ToJson(r).dump()), "t");
+  EXPECT_TRUE(std::isnan(back.step_confidence[0]));
+  EXPECT_EQ(back.step_confidence[1], -0.5);
+  EXPECT_TRUE(std::isnan(back.mean_confidence));
+}
+
+TEST(Jsonl, WholeLastRecordWithoutNewlineIsKept) {
+  const std::string path = TempPath("no_newline.jsonl");
+  {
+    std::ofstream out(path, std::ios::trunc | std::ios::binary);
+    out << ToJson(Rec("s", "rtc", 1, true, 0)).dump();  // crash right before the newline
+  }
+  EpisodeLog log = ReadEpisodeLog(path);
+  EXPECT_FALSE(log.truncated_tail);
+  ASSERT_EQ(log.records.size(), 1u);
+  {
+    EpisodeLogWriter w(path);
+    w.Append(Rec("s", "rtc", 1, true, 1));
+  }
+  log = ReadEpisodeLog(path);
+  ASSERT_EQ(log.records.size(), 2u);
+  EXPECT_EQ(log.records[1].init_index, 1);
+}
+
 TEST(Jsonl, MissingFileIsEmptyCorruptMiddleLineIsAnError) {
   EXPECT_TRUE(ReadEpisodeLog(TempPath("does_not_exist.jsonl")).records.empty());
   const std::string path = TempPath("corrupt.jsonl");
@@ -206,7 +234,8 @@ TEST(Table, CsvRowsWithWilsonAndThetaColumns) {
   EXPECT_NE(csv.find("spatial,sync,sync,4,3,0.750000,"), std::string::npos);
   EXPECT_NE(csv.find("goal,rtc,avg,4,2,0.500000,"), std::string::npos);
   EXPECT_NE(csv.find("goal,foresight_sched@theta=-0.5,1,1,1,1.000000,0.206549,1.000000"),
-            std::string::npos) << csv;
+            std::string::npos)
+      << csv;
   EXPECT_NE(csv.find("goal,foresight_sched@theta=-1,1,1,0,"), std::string::npos);
   const std::string md = RenderTableMarkdown(recs);
   EXPECT_NE(md.find("goal +Sched theta=-0.5"), std::string::npos) << md;

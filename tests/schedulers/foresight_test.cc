@@ -15,7 +15,7 @@ TEST(Foresight, ChunkIsPredictedForItsStartStep) {
     EXPECT_EQ(r.kind, RequestKind::kFull);
     EXPECT_EQ(r.release_step - r.issue_step, 3);
     EXPECT_EQ(tr.calls[k].tag, static_cast<double>(r.release_step));  // o_t + 3 committed
-    EXPECT_DOUBLE_EQ(r.confidence, -0.3);                                    // fake: -0.1 * horizon
+    EXPECT_DOUBLE_EQ(r.confidence, -0.3);                             // fake: -0.1 * horizon
   }
   EXPECT_EQ(tr.stats.vlm_calls, tr.stats.correction_calls);
   EXPECT_DOUBLE_EQ(tr.stats.step_confidence[20], -0.3);
@@ -30,8 +30,8 @@ ScriptedPolicyConfig WithConfidence(std::vector<double> kappas) {
 TEST(ForesightSched, SkipsTheVlmExactlyWhenConfidenceExceedsTheta) {
   const std::vector<double> kappas = {-0.2, -0.9, -0.1, -0.6, -0.4, -1.5, -0.5, 0.3};
   const LatencyModel lat = MakeLatencyModel(6);  // Delta_ae = 2
-  const Trace tr = RunEpisode("foresight_sched", "{theta: -0.5}", lat, 120, 3,
-                              WithConfidence(kappas));
+  const Trace tr =
+      RunEpisode("foresight_sched", "{theta: -0.5}", lat, 120, 3, WithConfidence(kappas));
   const auto& req = tr.stats.requests;
   ASSERT_GE(req.size(), 10u);
   EXPECT_EQ(req[0].kind, RequestKind::kFull);
@@ -42,8 +42,7 @@ TEST(ForesightSched, SkipsTheVlmExactlyWhenConfidenceExceedsTheta) {
     const double c = k == 1 ? 0.0 : kappas[(k - 1) % kappas.size()];
     const RequestKind want = c > -0.5 ? RequestKind::kExpertOnly : RequestKind::kFull;
     EXPECT_EQ(req[k].kind, want) << "request " << k << " after kappa " << c;
-    EXPECT_EQ(req[k].release_step - req[k].issue_step,
-              want == RequestKind::kFull ? 6 : 2);
+    EXPECT_EQ(req[k].release_step - req[k].issue_step, want == RequestKind::kFull ? 6 : 2);
     // continuous: each request is issued when the previous lands
     EXPECT_EQ(req[k].issue_step, req[k - 1].release_step);
     skips += want == RequestKind::kExpertOnly;
@@ -71,8 +70,7 @@ TEST(ForesightSched, ExpertOnlyPredictsFromTheLastPrefixOverTheWholeHistory) {
 
 TEST(ForesightSched, RelativeModeAndRoundCap) {
   const std::vector<double> kappas = {-1.0, -1.2, -1.5, -0.2};
-  const Trace tr = RunEpisode("foresight_sched",
-                              "{threshold_mode: relative, kappa_delta: 0.4}",
+  const Trace tr = RunEpisode("foresight_sched", "{threshold_mode: relative, kappa_delta: 0.4}",
                               MakeLatencyModel(6), 80, 3, WithConfidence(kappas));
   const auto& req = tr.stats.requests;
   // kappa0 = -1.0 (full); -1.2 >= -1.4 skip; -1.5 < -1.4 -> full (kappa0 = -0.2)...
@@ -84,8 +82,23 @@ TEST(ForesightSched, RelativeModeAndRoundCap) {
                                   MakeLatencyModel(6), 80, 3);
   for (size_t k = 0; k < capped.stats.requests.size(); ++k) {
     EXPECT_EQ(capped.stats.requests[k].kind,
-              k % 3 == 0 ? RequestKind::kFull : RequestKind::kExpertOnly) << k;
+              k % 3 == 0 ? RequestKind::kFull : RequestKind::kExpertOnly)
+        << k;
   }
+}
+
+TEST(ForesightSched, ZeroExpertLatencyMixesWithFullRequests) {
+  // Delta_ae = 0: an expert-only chunk lands at once and may be followed in the same step by a
+  // full request; committed actions still hold (the engine checks every step)
+  const Trace tr = RunEpisode("foresight_sched", "{theta: -0.5}", MakeLatencyModel(3, 0), 90, 2,
+                              WithConfidence({-0.1, -0.9, -0.2, -0.3}));
+  int expert = 0, full = 0;
+  for (const auto& r : tr.stats.requests) {
+    (r.kind == RequestKind::kExpertOnly ? expert : full) += 1;
+    EXPECT_EQ(r.release_step - r.issue_step, r.kind == RequestKind::kFull ? 3 : 0);
+  }
+  EXPECT_GT(expert, 0);
+  EXPECT_GT(full, 1);
 }
 
 TEST(ForesightSched, NeverSkipsWhenExpertIsNotFaster) {

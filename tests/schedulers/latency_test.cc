@@ -17,8 +17,8 @@ TEST(Latency, DefaultExpertLatencyIsCeilThird) {
 TEST(Latency, ProfileToStepsByCeiling) {
   // pi0.5 on Orin-50W (paper Table): ViT+LLM 783.3 ms, expert 536.8 ms; 10 Hz control.
   LatencyModel m = LatencyFromProfile({783.3, 536.8, 0.0}, 10.0);
-  EXPECT_EQ(m.latency_steps, 14);        // 1320.1 ms -> 13.2 steps -> 14
-  EXPECT_EQ(m.expert_latency_steps, 6);  // 536.8 ms -> 5.4 -> 6
+  EXPECT_EQ(m.latency_steps, 14);                     // 1320.1 ms -> 13.2 steps -> 14
+  EXPECT_EQ(m.expert_latency_steps, 6);               // 536.8 ms -> 5.4 -> 6
   m = LatencyFromProfile({200.0, 90.0, 10.0}, 10.0);  // exact multiples do not round up
   EXPECT_EQ(m.latency_steps, 3);
   EXPECT_EQ(m.expert_latency_steps, 1);
@@ -38,8 +38,8 @@ TEST(VirtualClock, SyncPausesDeltaStepsPerChunk) {
   EXPECT_EQ(releases, (std::vector<std::int64_t>{2, 9, 16}));
   EXPECT_EQ(tr.stats.pause_steps, 6);
   // executed: hold hold c0[0..4] hold hold c1[0..4] ...
-  const auto& c0 = ScriptedPolicy::ChunkFor(0.0, tr.calls[0].proprio, tr.calls[0].noise_seed,
-                                            10, 0.01);
+  const auto& c0 =
+      ScriptedPolicy::ChunkFor(0.0, tr.calls[0].proprio, tr.calls[0].noise_seed, 10, 0.01);
   for (int i = 0; i < 5; ++i) EXPECT_EQ(tr.actions[2 + i], c0[i]);
   EXPECT_EQ(tr.actions[0], HoldAction(nullptr));
   EXPECT_EQ(tr.actions[7][6], c0[4][6]);  // a hold keeps the gripper command

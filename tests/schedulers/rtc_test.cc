@@ -1,9 +1,10 @@
 // RTC's soft mask and the alignment of its guidance targets.
+#include "policy/schedulers/rtc/rtc.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "policy/schedulers/rtc/rtc.h"
 #include "tests/schedulers/test_world.h"
 
 namespace foresight::testing {
@@ -72,8 +73,8 @@ TEST(Rtc, ExecutedStreamMatchesGuidedChunks) {
   // the chunk from the request at step 5 is used from step 7 with index 2, and blends toward
   // the previous chunk's actions for steps 7..9 with weights .49 .19 .04
   const auto& call = tr.calls[1];
-  const ActionChunk raw = ScriptedPolicy::ChunkFor(call.tag, call.proprio, call.noise_seed, 10,
-                                                   0.01);
+  const ActionChunk raw =
+      ScriptedPolicy::ChunkFor(call.tag, call.proprio, call.noise_seed, 10, 0.01);
   const ActionChunk raw0 = ScriptedPolicy::ChunkFor(tr.calls[0].tag, tr.calls[0].proprio,
                                                     tr.calls[0].noise_seed, 10, 0.01);
   const double w2 = call.guidance_weights[2];

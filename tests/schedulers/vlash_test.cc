@@ -64,7 +64,8 @@ TEST(Vlash, PolicyGetsTheStateAtChunkStart) {
     EXPECT_TRUE(tr.calls[k].used_state);
     EXPECT_EQ(tr.calls[k].tag, static_cast<double>(r.issue_step));  // images stay at t
     if (r.release_step < 50) {
-      for (int j = 0; j < 3; ++j) EXPECT_NEAR(tr.calls[k].proprio[j], world_q[r.release_step][j], 1e-12);
+      for (int j = 0; j < 3; ++j)
+        EXPECT_NEAR(tr.calls[k].proprio[j], world_q[r.release_step][j], 1e-12);
     }
   }
   // no dropping: chunk index 0 runs at the release step; every chunk runs in full (s = H)

@@ -9,8 +9,8 @@ ForesightScheduler::Config ForesightScheduler::ParseConfig(const YamlFields& f) 
   Config c;
   c.exec_horizon = f.Get<int>("exec_horizon", c.exec_horizon);
   FS_CHECK(c.exec_horizon >= 0, f.Where("exec_horizon"), ": must be >= 0, got ", c.exec_horizon);
-  c.denoise_steps = CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps),
-                                        f.Where("denoise_steps"));
+  c.denoise_steps =
+      CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps), f.Where("denoise_steps"));
   return c;
 }
 

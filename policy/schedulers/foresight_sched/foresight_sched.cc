@@ -14,8 +14,8 @@ ForesightSchedScheduler::Config ForesightSchedScheduler::ParseConfig(const YamlF
   FS_CHECK(std::isfinite(c.theta), f.Where("theta"), ": must be finite");
   if (f.Has("threshold_mode")) {
     const std::string m = f.Get<std::string>("threshold_mode");
-    FS_CHECK(m == "absolute" || m == "relative", f.Where("threshold_mode"), ": unknown value '",
-             m, "' (expected absolute, relative)");
+    FS_CHECK(m == "absolute" || m == "relative", f.Where("threshold_mode"), ": unknown value '", m,
+             "' (expected absolute, relative)");
     c.mode = m == "absolute" ? ThresholdMode::kAbsolute : ThresholdMode::kRelative;
   }
   c.kappa_delta = f.Get<double>("kappa_delta", c.kappa_delta);
@@ -28,20 +28,18 @@ ForesightSchedScheduler::Config ForesightSchedScheduler::ParseConfig(const YamlF
            c.max_expert_rounds);
   c.exec_horizon = f.Get<int>("exec_horizon", c.exec_horizon);
   FS_CHECK(c.exec_horizon >= 0, f.Where("exec_horizon"), ": must be >= 0, got ", c.exec_horizon);
-  c.denoise_steps = CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps),
-                                        f.Where("denoise_steps"));
+  c.denoise_steps =
+      CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps), f.Where("denoise_steps"));
   return c;
 }
 
-std::unique_ptr<Scheduler> ForesightSchedScheduler::Create(const Config& config,
-                                                           Policy& policy) {
+std::unique_ptr<Scheduler> ForesightSchedScheduler::Create(const Config& config, Policy& policy) {
   return std::unique_ptr<Scheduler>(new ForesightSchedScheduler(config, policy));
 }
 
 ForesightSchedScheduler::ForesightSchedScheduler(const Config& config, Policy& policy)
     : ChunkScheduler(policy), config_(config) {
-  FS_CHECK(caps().future_correction,
-           "foresight_sched: the policy has no future correction module");
+  FS_CHECK(caps().future_correction, "foresight_sched: the policy has no future correction module");
 }
 
 bool ForesightSchedScheduler::Confident(const Config& config, double c, double kappa0) {
@@ -63,11 +61,10 @@ void ForesightSchedScheduler::OnReset() {
 
 RequestPlan ForesightSchedScheduler::PlanNext() const {
   const LatencyModel& lat = latency();
-  const bool can_skip = prefix_ != nullptr &&
-                        (!config_.skip_only_if_faster ||
-                         lat.expert_latency_steps < lat.latency_steps) &&
-                        (config_.max_expert_rounds == 0 ||
-                         expert_rounds_ < config_.max_expert_rounds);
+  const bool can_skip =
+      prefix_ != nullptr &&
+      (!config_.skip_only_if_faster || lat.expert_latency_steps < lat.latency_steps) &&
+      (config_.max_expert_rounds == 0 || expert_rounds_ < config_.max_expert_rounds);
   if (can_skip && Confident(config_, confidence_, kappa0_)) {
     return RequestPlan{RequestKind::kExpertOnly, lat.expert_latency_steps};
   }
@@ -83,8 +80,7 @@ int ForesightSchedScheduler::TriggerRemaining(const RequestPlan& plan) const {
 }
 
 PlacedChunk ForesightSchedScheduler::Compute(std::int64_t step, const RequestPlan& plan,
-                                             const ActionChunk& committed,
-                                             ObservationSource& obs) {
+                                             const ActionChunk& committed, ObservationSource& obs) {
   SchedulerStats& st = mutable_stats();
   FuturePrediction future;
   PlacedChunk c;
@@ -116,7 +112,7 @@ PlacedChunk ForesightSchedScheduler::Compute(std::int64_t step, const RequestPla
   // the very first decision uses initial_confidence (Algorithm 1, line 5)
   const bool first = st.requests.empty();
   confidence_ = first && config_.mode == ThresholdMode::kAbsolute ? config_.initial_confidence
-                                                                   : future.confidence;
+                                                                  : future.confidence;
   if (plan.kind == RequestKind::kFull) kappa0_ = future.confidence;
   c.start_step = step + plan.latency_steps;
   c.usable_end = c.start_step + chunk_len();

@@ -42,14 +42,14 @@ class ForesightSchedScheduler final : public ChunkScheduler {
  public:
   enum class ThresholdMode { kAbsolute, kRelative };
   struct Config {
-    double theta = -0.5;            // absolute threshold on kappa (paper: theta < 0); tune it
+    double theta = -0.5;  // absolute threshold on kappa (paper: theta < 0); tune it
     ThresholdMode mode = ThresholdMode::kAbsolute;
-    double kappa_delta = 0.4;       // relative mode margin (Jetson-PI eval scripts: 0.4)
+    double kappa_delta = 0.4;         // relative mode margin (Jetson-PI eval scripts: 0.4)
     double initial_confidence = 0.0;  // c before the first decision (Algorithm 1: 0.0)
     bool skip_only_if_faster = true;  // never skip the VLM when Delta_ae >= Delta
-    int max_expert_rounds = 0;      // consecutive expert-only requests allowed; 0 = unlimited
-    int exec_horizon = 0;           // 0 = continuous; else as foresight
-    int denoise_steps = 10;         // flow-matching Euler steps per Denoise
+    int max_expert_rounds = 0;        // consecutive expert-only requests allowed; 0 = unlimited
+    int exec_horizon = 0;             // 0 = continuous; else as foresight
+    int denoise_steps = 10;           // flow-matching Euler steps per Denoise
   };
   static Config ParseConfig(const YamlFields& fields);
   static std::unique_ptr<Scheduler> Create(const Config& config, Policy& policy);

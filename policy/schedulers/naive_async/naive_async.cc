@@ -17,8 +17,8 @@ NaiveAsyncScheduler::Config NaiveAsyncScheduler::ParseConfig(const YamlFields& f
   Config c;
   c.exec_horizon = f.Get<int>("exec_horizon", c.exec_horizon);
   FS_CHECK(c.exec_horizon >= 0, f.Where("exec_horizon"), ": must be >= 0, got ", c.exec_horizon);
-  c.denoise_steps = CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps),
-                                        f.Where("denoise_steps"));
+  c.denoise_steps =
+      CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps), f.Where("denoise_steps"));
   return c;
 }
 
@@ -31,8 +31,8 @@ void NaiveAsyncScheduler::OnReset() {
       ObsAlignedExecHorizon(config_.exec_horizon, chunk_len(), latency().latency_steps, name());
 }
 
-PlacedChunk NaiveAsyncScheduler::Compute(std::int64_t step, const RequestPlan&,
-                                         const ActionChunk&, ObservationSource& obs) {
+PlacedChunk NaiveAsyncScheduler::Compute(std::int64_t step, const RequestPlan&, const ActionChunk&,
+                                         ObservationSource& obs) {
   auto prefix = policy().EncodePrefix(obs.Full(), ctx().prompt);
   DenoiseRequest req;
   req.noise_seed = NextNoiseSeed();

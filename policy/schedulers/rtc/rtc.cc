@@ -16,8 +16,8 @@ RtcScheduler::Config RtcScheduler::ParseConfig(const YamlFields& f) {
   if (f.Has("schedule")) {
     c.schedule = ParseRtcSchedule(f.Get<std::string>("schedule"), f.Where("schedule"));
   }
-  c.denoise_steps = CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps),
-                                        f.Where("denoise_steps"));
+  c.denoise_steps =
+      CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps), f.Where("denoise_steps"));
   return c;
 }
 
@@ -49,8 +49,8 @@ InpaintGuidance RtcScheduler::BuildGuidance(std::int64_t step, const ActionChunk
       continue;
     }
     const std::int64_t abs_step = step + i;
-    const bool covered = previous != nullptr && abs_step >= previous->start_step &&
-                         abs_step < previous->usable_end;
+    const bool covered =
+        previous != nullptr && abs_step >= previous->start_step && abs_step < previous->usable_end;
     if (covered) {
       g.target[i] = previous->actions[static_cast<size_t>(abs_step - previous->start_step)];
     } else {

@@ -35,10 +35,10 @@ namespace foresight {
 class RtcScheduler final : public ChunkScheduler {
  public:
   struct Config {
-    int exec_horizon = 0;                  // s: actions executed per chunk; 0 = H - Delta
-    double beta = 5.0;                     // max guidance weight (the paper's and Kinetix's 5)
+    int exec_horizon = 0;                      // s: actions executed per chunk; 0 = H - Delta
+    double beta = 5.0;                         // max guidance weight (the paper's and Kinetix's 5)
     RtcSchedule schedule = RtcSchedule::kExp;  // soft-mask decay ("exp", "linear", "hard")
-    int denoise_steps = 10;                // flow-matching Euler steps per Denoise
+    int denoise_steps = 10;                    // flow-matching Euler steps per Denoise
   };
   static Config ParseConfig(const YamlFields& fields);
   static std::unique_ptr<Scheduler> Create(const Config& config, Policy& policy);
@@ -48,8 +48,8 @@ class RtcScheduler final : public ChunkScheduler {
   // steps step .. step+d-1, `previous` the chunk in use (may be nullptr), s the execution
   // horizon. Returns weights of all zeros when nothing is to be guided.
   static InpaintGuidance BuildGuidance(std::int64_t step, const ActionChunk& committed,
-                                       const PlacedChunk* previous, int chunk_len,
-                                       int exec_horizon, const Config& config);
+                                       const PlacedChunk* previous, int chunk_len, int exec_horizon,
+                                       const Config& config);
 
  private:
   RtcScheduler(const Config& config, Policy& policy);

@@ -28,9 +28,15 @@ std::vector<double> RtcPrefixWeights(int chunk_len, int delay_steps, int exec_ho
     } else if (i < end) {
       const double c = static_cast<double>(end - i) / static_cast<double>(end - start + 1);
       switch (schedule) {
-        case RtcSchedule::kExp: w[i] = c * std::expm1(c) / std::expm1(1.0); break;
-        case RtcSchedule::kLinear: w[i] = c; break;
-        case RtcSchedule::kHard: w[i] = 0.0; break;
+        case RtcSchedule::kExp:
+          w[i] = c * std::expm1(c) / std::expm1(1.0);
+          break;
+        case RtcSchedule::kLinear:
+          w[i] = c;
+          break;
+        case RtcSchedule::kHard:
+          w[i] = 0.0;
+          break;
       }
     }
   }

@@ -7,8 +7,8 @@ SyncScheduler::Config SyncScheduler::ParseConfig(const YamlFields& f) {
   Config c;
   c.replan_steps = f.Get<int>("replan_steps", c.replan_steps);
   FS_CHECK(c.replan_steps >= 1, f.Where("replan_steps"), ": must be >= 1, got ", c.replan_steps);
-  c.denoise_steps = CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps),
-                                        f.Where("denoise_steps"));
+  c.denoise_steps =
+      CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps), f.Where("denoise_steps"));
   return c;
 }
 
@@ -23,8 +23,8 @@ SyncScheduler::SyncScheduler(const Config& config, Policy& policy)
            config_.replan_steps);
 }
 
-PlacedChunk SyncScheduler::Compute(std::int64_t step, const RequestPlan& plan,
-                                   const ActionChunk&, ObservationSource& obs) {
+PlacedChunk SyncScheduler::Compute(std::int64_t step, const RequestPlan& plan, const ActionChunk&,
+                                   ObservationSource& obs) {
   auto prefix = policy().EncodePrefix(obs.Full(), ctx().prompt);
   DenoiseRequest req;
   req.noise_seed = NextNoiseSeed();

@@ -46,9 +46,9 @@ Proprio EstimateFutureProprio(const Proprio& now, const ActionChunk& committed,
   Quat q = FromAxisAngle(now[3], now[4], now[5]);
   for (const Action& a : committed) {
     for (int k = 0; k < 3; ++k) out[k] += config.pos_scale_m * Clip1(a[k]);
-    const Quat dq = FromAxisAngle(config.rot_scale_rad * Clip1(a[3]),
-                                  config.rot_scale_rad * Clip1(a[4]),
-                                  config.rot_scale_rad * Clip1(a[5]));
+    const Quat dq =
+        FromAxisAngle(config.rot_scale_rad * Clip1(a[3]), config.rot_scale_rad * Clip1(a[4]),
+                      config.rot_scale_rad * Clip1(a[5]));
     q = Mul(dq, q);
   }
   const auto aa = ToAxisAngle(q);

@@ -17,8 +17,8 @@
 namespace foresight {
 
 struct FutureStateConfig {
-  double pos_scale_m = 0.05;    // metres per unit of action[0:3]
-  double rot_scale_rad = 0.5;   // radians per unit of action[3:6]
+  double pos_scale_m = 0.05;   // metres per unit of action[0:3]
+  double rot_scale_rad = 0.5;  // radians per unit of action[3:6]
 };
 
 // Proprio `now` advanced by `committed` (in execution order). Returns `now` unchanged, bit for

@@ -9,8 +9,8 @@ int FutureAlignedExecHorizon(int configured, int chunk_len, int latency_steps,
   FS_CHECK(latency_steps <= chunk_len, scheduler, ": latency Delta=", latency_steps,
            " must be <= chunk_len=", chunk_len, " (the committed band must fit in one chunk)");
   const int s = configured == 0 ? chunk_len : configured;
-  FS_CHECK(s >= 1 && s <= chunk_len, scheduler, ": exec_horizon must be in [1, chunk_len=",
-           chunk_len, "], got ", s);
+  FS_CHECK(s >= 1 && s <= chunk_len, scheduler,
+           ": exec_horizon must be in [1, chunk_len=", chunk_len, "], got ", s);
   return s;
 }
 
@@ -23,8 +23,8 @@ VlashScheduler::Config VlashScheduler::ParseConfig(const YamlFields& f) {
   c.future.rot_scale_rad = f.Get<double>("rot_scale_rad", c.future.rot_scale_rad);
   FS_CHECK(std::isfinite(c.future.pos_scale_m), f.Where("pos_scale_m"), ": must be finite");
   FS_CHECK(std::isfinite(c.future.rot_scale_rad), f.Where("rot_scale_rad"), ": must be finite");
-  c.denoise_steps = CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps),
-                                        f.Where("denoise_steps"));
+  c.denoise_steps =
+      CheckedDenoiseSteps(f.Get<int>("denoise_steps", c.denoise_steps), f.Where("denoise_steps"));
   return c;
 }
 

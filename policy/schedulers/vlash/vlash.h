@@ -31,9 +31,9 @@ int FutureAlignedExecHorizon(int configured, int chunk_len, int latency_steps,
 class VlashScheduler final : public ChunkScheduler {
  public:
   struct Config {
-    int exec_horizon = 0;         // s: actions executed per chunk; 0 = H
-    FutureStateConfig future;     // action scaling of the state estimate
-    int denoise_steps = 10;       // flow-matching Euler steps per Denoise
+    int exec_horizon = 0;      // s: actions executed per chunk; 0 = H
+    FutureStateConfig future;  // action scaling of the state estimate
+    int denoise_steps = 10;    // flow-matching Euler steps per Denoise
   };
   static Config ParseConfig(const YamlFields& fields);
   static std::unique_ptr<Scheduler> Create(const Config& config, Policy& policy);
