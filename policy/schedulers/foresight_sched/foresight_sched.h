@@ -42,7 +42,10 @@ class ForesightSchedScheduler final : public ChunkScheduler {
  public:
   enum class ThresholdMode { kAbsolute, kRelative };
   struct Config {
-    double theta = -0.5;  // absolute threshold on kappa (paper: theta < 0); tune it
+    // Absolute threshold on the confidence. The paper trains c ~ -||h_pred - h||_2 (eq. 1), so
+    // c <= 0 and theta < 0 bounds the predicted error; -0.5 is a placeholder until the theta
+    // ablation picks a value for a trained model.
+    double theta = -0.5;
     ThresholdMode mode = ThresholdMode::kAbsolute;
     double kappa_delta = 0.4;         // relative mode margin (Jetson-PI eval scripts: 0.4)
     double initial_confidence = 0.0;  // c before the first decision (Algorithm 1: 0.0)
