@@ -1,0 +1,16 @@
+# Sourced on the GPU machine (device tool): unpacks the Debian 12 libraries carried in
+# .gpu-debs/ (fetched here with `scripts/gpu/fetch_debs.sh`) into $FS_DEPS and points CMake,
+# pkg-config and the loader at them and at the pip PyTorch there.
+FS_DEPS="${FS_DEPS:-/tmp/fsdeps}"
+if [ ! -f "$FS_DEPS/.unpacked" ]; then
+  mkdir -p "$FS_DEPS"
+  for f in .gpu-debs/*.deb; do dpkg -x "$f" "$FS_DEPS"; done
+  touch "$FS_DEPS/.unpacked"
+fi
+export PATH="/opt/torch/.venv/bin:$FS_DEPS/usr/bin:$PATH"
+export LD_LIBRARY_PATH="$FS_DEPS/usr/lib/x86_64-linux-gnu:${LD_LIBRARY_PATH:-}"
+export PKG_CONFIG_PATH="$FS_DEPS/usr/lib/x86_64-linux-gnu/pkgconfig:$FS_DEPS/usr/share/pkgconfig"
+export PKG_CONFIG_SYSROOT_DIR="$FS_DEPS"
+FS_TORCH_PREFIX="$(python3 -c 'import torch;print(torch.utils.cmake_prefix_path)')"
+export CMAKE_PREFIX_PATH="$FS_DEPS/usr;$FS_DEPS/usr/lib/x86_64-linux-gnu/cmake;$FS_DEPS/usr/share;$FS_TORCH_PREFIX"
+export OMP_WAIT_POLICY=passive
