@@ -12,7 +12,7 @@ export LD_LIBRARY_PATH="$FS_DEPS/usr/lib/x86_64-linux-gnu:${LD_LIBRARY_PATH:-}"
 export PKG_CONFIG_PATH="$FS_DEPS/usr/lib/x86_64-linux-gnu/pkgconfig:$FS_DEPS/usr/share/pkgconfig"
 export PKG_CONFIG_SYSROOT_DIR="$FS_DEPS"
 FS_TORCH_PREFIX="$(python3 -c 'import torch;print(torch.utils.cmake_prefix_path)')"
-export CMAKE_PREFIX_PATH="$FS_DEPS/usr;$FS_DEPS/usr/lib/x86_64-linux-gnu/cmake;$FS_DEPS/usr/share;$FS_TORCH_PREFIX"
+export CMAKE_PREFIX_PATH="$FS_DEPS/usr:$FS_DEPS/usr/lib/x86_64-linux-gnu/cmake:$FS_DEPS/usr/share:$FS_TORCH_PREFIX"
 export OMP_WAIT_POLICY=passive
 # MuJoCo's CMake config asks for OpenGL although libmujoco loads GL itself; satisfy the check
 # with the carried headers and OSMesa (nothing links libGL).
