@@ -10,6 +10,7 @@ endif()
 add_library(foresight_core
   image_io.cc
   paths.cc
+  progress.cc
   yaml_fields.cc
 )
 target_include_directories(foresight_core PUBLIC ${FORESIGHT_SOURCE_DIR})
