@@ -100,10 +100,22 @@ void WriteInitStates(const std::string& path, const TaskSpec& task, const InitSt
   FS_CHECK(f.good(), path, ": write failed");
 }
 
-std::vector<InitState> ReadInitStates(const std::string& path, const TaskSpec& task,
-                                      const InitStateShape& shape) {
-  const std::string regen = " (regenerate with `foresight tasks make-init-states --suite " +
-                            task.suite + "`)";
+namespace {
+std::string RegenHint(const TaskSpec& task) {
+  return " (regenerate with `foresight tasks make-init-states --suite " + task.suite + "`)";
+}
+}  // namespace
+
+void CheckInitStateShape(const InitStateFile& file, const TaskSpec& task,
+                         const InitStateShape& model_shape) {
+  FS_CHECK(file.shape.nq == model_shape.nq && file.shape.nv == model_shape.nv, file.path,
+           ": states are for a model with nq=", file.shape.nq, " nv=", file.shape.nv,
+           ", but the task's model has nq=", model_shape.nq, " nv=", model_shape.nv,
+           RegenHint(task));
+}
+
+InitStateFile ReadInitStates(const std::string& path, const TaskSpec& task) {
+  const std::string regen = RegenHint(task);
   std::ifstream f(path, std::ios::binary);
   FS_CHECK(f.good(), path, ": init-state file not found", regen);
   nlohmann::json j;
@@ -118,13 +130,12 @@ std::vector<InitState> ReadInitStates(const std::string& path, const TaskSpec& t
     FS_CHECK(j.at("task").get<std::string>() == task.id, path, ": holds states of task '",
              j.at("task").get<std::string>(), "', expected '", task.id, "'");
     const int nq = j.at("nq").get<int>(), nv = j.at("nv").get<int>();
-    FS_CHECK(nq == shape.nq && nv == shape.nv, path, ": states are for a model with nq=", nq,
-             " nv=", nv, ", but the task's model has nq=", shape.nq, " nv=", shape.nv, regen);
     std::vector<std::string> names;
     for (const auto& f : task.fixtures) names.push_back(f.name);
     FS_CHECK(j.at("fixtures").get<std::vector<std::string>>() == names, path,
              ": fixture list differs from the task file", regen);
-    std::vector<InitState> states;
+    InitStateFile file{path, {nq, nv}, {}};
+    std::vector<InitState>& states = file.states;
     for (const auto& s : j.at("states")) {
       InitState st;
       st.qpos = s.at("qpos").get<std::vector<double>>();
@@ -139,7 +150,7 @@ std::vector<InitState> ReadInitStates(const std::string& path, const TaskSpec& t
       }
       states.push_back(std::move(st));
     }
-    return states;
+    return file;
   } catch (const nlohmann::json::exception& e) {
     throw Error(StrCat(path, ": bad init-state file: ", e.what(), regen));
   }

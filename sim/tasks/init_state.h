@@ -47,7 +47,7 @@ std::uint64_t InitStateSeed(const TaskSpec& task, SeedStream stream, int i, int 
 // scenes/init_states/<suite>/<file stem>.json under the repository root.
 std::string InitStatePath(const TaskSpec& task);
 
-// What a stored file must agree with.
+// The model size a set of states was made for.
 struct InitStateShape {
   int nq = 0;
   int nv = 0;
@@ -58,11 +58,20 @@ struct InitStateShape {
 void WriteInitStates(const std::string& path, const TaskSpec& task, const InitStateShape& shape,
                      const std::vector<InitState>& states);
 
-// Reads a file written by WriteInitStates. Throws Error naming the file if it is missing, is for
-// another task, or its nq/nv/fixtures do not match `shape` and `task` (regenerate with
-// `foresight tasks make-init-states`).
-std::vector<InitState> ReadInitStates(const std::string& path, const TaskSpec& task,
-                                      const InitStateShape& shape);
+struct InitStateFile {
+  std::string path;
+  InitStateShape shape;
+  std::vector<InitState> states;
+};
+
+// Reads a file written by WriteInitStates. Throws Error naming the file if it is missing,
+// malformed, or written for another task or fixture list.
+InitStateFile ReadInitStates(const std::string& path, const TaskSpec& task);
+
+// Throws Error (naming the file and how to regenerate it) unless the file's nq/nv equal the
+// model's.
+void CheckInitStateShape(const InitStateFile& file, const TaskSpec& task,
+                         const InitStateShape& model_shape);
 
 // Rounds to the stored precision (1e-7).
 double RoundForStorage(double v);

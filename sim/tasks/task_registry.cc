@@ -7,8 +7,20 @@
 
 #include "core/error.h"
 #include "core/paths.h"
+#include "sim/assets/asset_library.h"
 
 namespace foresight::sim {
+
+CategoryCatalog AssetCategoryCatalog() {
+  CategoryCatalog c;
+  c.has_category = [](const std::string& category) { return HasCategory(category); };
+  c.is_fixture = [](const std::string& category) { return GetAssetInfo(category).fixture; };
+  c.has_region = [](const std::string& category, const std::string& region) {
+    const auto& regions = GetAssetInfo(category).regions;
+    return std::find(regions.begin(), regions.end(), region) != regions.end();
+  };
+  return c;
+}
 
 const std::vector<TaskSpec>& AllTasks() {
   static std::once_flag once;
