@@ -3,6 +3,11 @@ add_library(foresight_task_spec task_spec.cc)
 target_link_libraries(foresight_task_spec PUBLIC foresight_core foresight_predicates)
 foresight_target_defaults(foresight_task_spec)
 
+if(NOT TARGET foresight_assets)
+  message(STATUS "foresight_tasks: sim/assets not present yet; building the task loader only")
+  return()
+endif()
+
 # foresight_tasks: the task registry, scenes, initial states and the episode protocol.
 add_library(foresight_tasks
   episode.cc
