@@ -2,6 +2,9 @@
 #ifndef FORESIGHT_SIM_TASKS_INIT_GENERATION_H_
 #define FORESIGHT_SIM_TASKS_INIT_GENERATION_H_
 
+#include <mujoco/mujoco.h>
+
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,13 +20,38 @@ struct InitGenerationOptions {
   int max_attempts = 100;  // redraws of one state before giving up
 };
 
-// State `i` of `stream`: draws attempt 0, 1, ... (each with its own seed) until one passes the
-// settle checks. Deterministic: the same (task, stream, i) always gives the same state. Throws
-// Error with the last rejection reason after max_attempts. `attempts_out`, if given, receives
-// how many attempts it took.
+// Draws initial states of one task. Compiles the task's scene once; each attempt moves the
+// fixtures in a private copy of the model (as LIBERO moves them in model.body_pos at reset)
+// instead of recompiling, with the poses rounded exactly as the asset MJCF writes them.
+class InitStateGenerator {
+ public:
+  explicit InitStateGenerator(const TaskSpec& task, InitGenerationOptions options = {});
+  ~InitStateGenerator();
+  InitStateGenerator(const InitStateGenerator&) = delete;
+  InitStateGenerator& operator=(const InitStateGenerator&) = delete;
+
+  // State `i` of `stream`: tries attempt 0, 1, ... (each with its own seed) until one passes
+  // the settle checks. Deterministic: the same (task, stream, i) always gives the same state.
+  // Throws Error with the last rejection reason after max_attempts. `attempts_out`, if given,
+  // receives the number of attempts used.
+  InitState Generate(SeedStream stream, int i, int* attempts_out = nullptr);
+
+  // The model shape every generated state has.
+  InitStateShape shape() const { return scene_->shape(); }
+
+ private:
+  void MoveFixtures(const std::vector<FixturePose>& fixtures);
+
+  TaskSpec task_;
+  InitGenerationOptions options_;
+  std::shared_ptr<const TaskScene> scene_;
+  mjModel* model_ = nullptr;  // copy whose fixture poses are edited per attempt
+  mjData* data_ = nullptr;
+};
+
+// One-off convenience (compiles the scene per call).
 InitState GenerateInitState(const TaskSpec& task, SeedStream stream, int i,
-                            const InitGenerationOptions& options = {},
-                            int* attempts_out = nullptr);
+                            const InitGenerationOptions& options = {});
 
 // A start for training demonstration `i`: the kTrain stream, never an evaluation state.
 inline InitState TrainingInitState(const TaskSpec& task, int i) {

@@ -219,14 +219,24 @@ std::string SettleAndCheck(const mjModel* m, mjData* d,
   };
   mju_zero(d->ctrl, m->nu);
   const int steps = static_cast<int>(std::ceil(options.settle_time_s / m->opt.timestep));
+  const int window = static_cast<int>(std::ceil(options.drift_window_s / m->opt.timestep));
+  std::vector<int> bodies;
+  for (const auto& p : placed) bodies.push_back(index.Entity(p.name).body_id);
+  std::vector<std::array<double, 3>> before(bodies.size());
   for (int s = 0; s < steps; ++s) {
+    if (s == steps - window) {
+      for (size_t k = 0; k < bodies.size(); ++k) {
+        for (int c = 0; c < 3; ++c) before[k][c] = d->qpos[FreeJointQposAdr(m, placed[k].name) + c];
+      }
+    }
     hold();
     mj_step(m, d);
   }
   hold();
   mj_forward(m, d);
-  for (const auto& p : placed) {
-    const int b = index.Entity(p.name).body_id;
+  for (size_t k = 0; k < placed.size(); ++k) {
+    const PlacedObject& p = placed[k];
+    const int b = bodies[k];
     const mjtNum* x = d->xpos + 3 * b;
     const double shift = std::hypot(x[0] - p.spawn_pos_m[0], x[1] - p.spawn_pos_m[1]);
     if (shift > options.max_settle_xy_shift_m) {
@@ -237,13 +247,10 @@ std::string SettleAndCheck(const mjModel* m, mjData* d,
     }
     const double up = d->xmat[9 * b + 8];
     if (up < options.min_upright_cos) return StrCat(p.name, " tipped over (cos ", up, ")");
-    const int dof =
-        m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, (p.name + "/joint").c_str())];
-    for (int k = 0; k < 6; ++k) {
-      if (std::fabs(d->qvel[dof + k]) > options.max_final_speed) {
-        return StrCat(p.name, " still moving after ", options.settle_time_s, " s (|qvel| ",
-                      std::fabs(d->qvel[dof + k]), ")");
-      }
+    const double drift = mju_dist3(x, before[k].data());
+    if (drift > options.max_final_drift_m) {
+      return StrCat(p.name, " still moving: ", drift, " m in the last ", options.drift_window_s,
+                    " s of settling");
     }
   }
   mju_zero(d->qvel, m->nv);
