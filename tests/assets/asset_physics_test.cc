@@ -266,6 +266,22 @@ INSTANTIATE_TEST_SUITE_P(Supports, Placing, ::testing::ValuesIn(kPlacements),
                                   std::to_string(p.index);
                          });
 
+// LIBERO-10 task 8 needs both moka pots on the one burner at once.
+TEST(Stove, TwoMokaPotsFitOnTheCookRegion) {
+  World w = Make({BuildAsset("flat_stove", "stove", {{0, 0, 0}, 0}),
+                  BuildAsset("moka_pot", "pot_1", {{0.15, -0.043, 0.025}, 0}),
+                  BuildAsset("moka_pot", "pot_2", {{0.15, 0.043, 0.025}, 0})},
+                 "implicit");
+  ASSERT_TRUE(w.m);
+  Step(w, 2.0);
+  for (const char* pot : {"pot_1", "pot_2"}) {
+    EXPECT_TRUE(OnSite(w, Pos(w, pot), "stove/cook_region", false)) << pot;
+    EXPECT_TRUE(InContact(w, pot, "stove")) << pot;
+    EXPECT_GT(UpZ(w, pot), 0.999) << pot;
+  }
+  EXPECT_EQ(WarningCount(w.d.get()), 0);
+}
+
 // Bowl dropped into each open drawer (cabinet yaw 0: drawers open toward world -y).
 class DrawerContents : public ::testing::TestWithParam<std::tuple<std::string, std::string>> {};
 
