@@ -196,6 +196,22 @@ TEST(KnobFin, GripperTurnsStoveOn) {
   EXPECT_EQ(rig.Warnings(), 0);
 }
 
+// LIBERO-Goal task 5 pushes the plate across the table: it slides flat, without tipping.
+TEST(PlatePush, ClosedGripperPushesPlateFlat) {
+  // Fingertips 1 cm above the table, just outside the rim at -y, hand narrow side first.
+  Rig rig({BuildAsset("plate", "obj", {{0, 0, 0}, 0})}, {0, -0.069 - 0.02, 0.01 + 0.08});
+  ASSERT_TRUE(rig.ok());
+  const double yaw = M_PI / 2;
+  rig.Go({0.5, 0, 0, 0, yaw, 0.0});
+  rig.Go({1.0, 0, 0, -0.08, yaw, 0.0});
+  rig.Go({3.0, 0, 0.15, -0.08, yaw, 0.0});  // push 13 cm past first contact
+  rig.Go({0.5, 0, 0.15, -0.08, yaw, 0.0});
+  EXPECT_GT(rig.Pos("obj")[1], 0.10) << "plate did not slide";
+  EXPECT_LT(std::abs(rig.Pos("obj")[0]), 0.02) << "plate veered";
+  EXPECT_LT(std::abs(rig.Pos("obj")[2]), 0.003) << "plate lifted or tipped";
+  EXPECT_EQ(rig.Warnings(), 0);
+}
+
 // Pick-up of an object at `grasp` (object frame, fingertip centre) with gripper `yaw`.
 struct Pick {
   std::string category;
