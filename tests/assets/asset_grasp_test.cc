@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 
@@ -235,9 +236,12 @@ TEST_P(Picking, LiftsTenCentimetresWithoutSlipping) {
   rig.Go({1.0, 0, 0, -above + 0.10, p.yaw, 0.0});
   rig.Go({1.0, 0, 0, -above + 0.10, p.yaw, 0.0});  // hold
   const double obj_rise = rig.Pos("obj")[2] - z0, grip_rise = rig.Pos("g")[2] - g0;
+  std::printf("%s: lifted %.4f m, slip %.4f m\n", p.category.c_str(), obj_rise,
+              grip_rise - obj_rise);
   EXPECT_GT(obj_rise, 0.08) << p.category << " was not lifted";
-  // MuJoCo's soft contacts let a pinched object creep; 2 s of lifting and holding measured
-  // 0.3-1.4 cm with the default pyramidal cone (less with cone="elliptic" impratio="10").
+  // MuJoCo's soft contacts let a pinched object creep: over 2 s of lifting and holding we
+  // measured 2-14 mm with the default pyramidal cone, and 0.1-6 mm (bowl rim 11 mm) with
+  // cone="elliptic" impratio="10" (set GRASP_OPTION='cone="elliptic" impratio="10" ').
   EXPECT_LT(grip_rise - obj_rise, 0.02) << p.category << " slipped in the grasp";
   EXPECT_EQ(rig.Warnings(), 0);
 }
