@@ -39,8 +39,9 @@ class SentencePieceTokenizer : public Tokenizer {
 };
 
 // Trains a SentencePiece model on `sentences` (for tests and small experiments) and writes
-// `<model_prefix>.model` / `.vocab`, using PaliGemma's special ids (pad 0, eos 1, bos 2,
-// unk 3), byte fallback, no normalisation and "\n" as its own piece. Throws on failure.
+// `<model_prefix>.model` / `.vocab` with PaliGemma's conventions: special ids pad 0, eos 1,
+// bos 2, unk 3; byte fallback; no normalisation, no dummy prefix, whitespace kept as is; digits
+// split; "\n" as its own piece. Throws foresight::Error on failure.
 void TrainSentencePiece(const std::vector<std::string>& sentences, const std::string& model_prefix,
                         int vocab_size);
 

@@ -9,3 +9,10 @@ if(FORESIGHT_WITH_TORCH)
     SOURCES torch_tensor_test.cc module_loader_test.cc
     LIBS foresight_weights)
 endif()
+
+if(FORESIGHT_WITH_TORCH)
+  foresight_add_test(policy_io_memory_test
+    SOURCES loader_memory_test.cc
+    LIBS foresight_weights
+    LABELS slow)
+endif()

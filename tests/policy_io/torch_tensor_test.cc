@@ -67,7 +67,7 @@ TEST(TorchTensorTest, MisalignedDataIsCopiedNotMisread) {
   // A header of odd length puts the F32 data at an odd address inside the mapping.
   const std::vector<float> v = {1.5f, -2.25f, 3.0f};
   std::string header = R"({"x":{"dtype":"F32","shape":[3],"data_offsets":[0,12]}})";
-  header += " ";  // 57 bytes
+  while ((8 + header.size()) % 4 != 1) header += ' ';
   std::vector<std::uint8_t> bytes(8);
   bytes[0] = static_cast<std::uint8_t>(header.size());
   bytes.insert(bytes.end(), header.begin(), header.end());
