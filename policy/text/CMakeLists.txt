@@ -3,6 +3,7 @@
 pkg_check_modules(SENTENCEPIECE REQUIRED IMPORTED_TARGET sentencepiece)
 add_library(foresight_text
   prompt.cc
+  tokenizer_config.cc
   sentencepiece_tokenizer.cc
   word_tokenizer.cc
 )

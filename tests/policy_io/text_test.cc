@@ -8,6 +8,7 @@
 #include "core/paths.h"
 #include "policy/text/prompt.h"
 #include "policy/text/sentencepiece_tokenizer.h"
+#include "policy/text/tokenizer_config.h"
 #include "policy/text/word_tokenizer.h"
 #include "tests/policy_io/test_util.h"
 
@@ -151,6 +152,32 @@ TEST(SentencePieceTest, LoadErrorsNameTheFile) {
   std::ofstream(junk) << "this is not a protobuf";
   const std::string err = ErrorOf([&] { SentencePieceTokenizer t(junk); });
   EXPECT_NE(err.find(junk), std::string::npos) << err;
+}
+
+TEST(TokenizerConfigTest, ShippedConfigsParseAndSmallFitsEveryPrompt) {
+  const TokenizerConfig small = LoadTokenizerConfig(RepoPath("configs/tokenizer/small.yaml"));
+  const auto tok = MakeTokenizer(small);
+  PromptOptions opt = small.prompt;
+  for (PromptFormat f : {PromptFormat::kPlain, PromptFormat::kDiscreteState}) {
+    opt.format = f;
+    for (const std::string& s : ReadLines(RepoPath(kInstructions))) {
+      const auto p = TokenizePrompt(*tok, s, std::vector<float>(8, -1.5f), opt);
+      EXPECT_FALSE(p.truncated) << s << " needs " << p.full_tokens;
+      EXPECT_EQ(std::count(p.ids.begin(), p.ids.end(), tok->unk_id()), 0) << s;
+    }
+  }
+  const TokenizerConfig pg = LoadTokenizerConfig(RepoPath("configs/tokenizer/paligemma.yaml"));
+  EXPECT_EQ(pg.type, "sentencepiece");
+  EXPECT_EQ(pg.prompt.max_len, 200);
+  TokenizerConfig absent = pg;
+  absent.path = TempPath("absent_tokenizer.model");
+  EXPECT_NE(ErrorOf([&] { MakeTokenizer(absent); }).find(absent.path), std::string::npos);
+
+  const std::string bad = TempPath("bad_tok.yaml");
+  std::ofstream(bad) << "type: word\npath: x\nmax_lenn: 3\n";
+  EXPECT_NE(ErrorOf([&] { LoadTokenizerConfig(bad); }).find("max_lenn"), std::string::npos);
+  std::ofstream(bad) << "type: word\npath: x\nprompt_format: fancy\n";
+  EXPECT_NE(ErrorOf([&] { LoadTokenizerConfig(bad); }).find("fancy"), std::string::npos);
 }
 
 }  // namespace
