@@ -35,8 +35,8 @@ void RunBuildVocab(const VocabArgs& a) {
   FS_CHECK(!lines.empty(), in, ": no instructions");
   const auto vocab = text::BuildWordVocab(lines);
   text::WriteWordVocab(out, vocab,
-                       StrCat("foresight small word vocabulary: ", vocab.size(),
-                              " tokens from ", lines.size(), " instructions in ", a.instructions,
+                       StrCat("foresight small word vocabulary: ", vocab.size(), " tokens from ",
+                              lines.size(), " instructions in ", a.instructions,
                               ".\nRebuild: foresight tokenizer build-vocab --instructions ",
                               a.instructions, " --out ", a.out));
   std::printf("wrote %s: %zu tokens from %zu instructions\n", out.c_str(), vocab.size(),

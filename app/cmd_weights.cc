@@ -35,8 +35,8 @@ void RunInspect(const InspectArgs& args) {
   const weights::TensorMap map = weights::TensorMap::Open(args.path);
   const auto names = map.Names();
   auto layout_it = map.metadata().find(weights::kLayoutMetadataKey);
-  const weights::Layout layout = weights::DetectLayout(
-      names, layout_it == map.metadata().end() ? "" : layout_it->second);
+  const weights::Layout layout =
+      weights::DetectLayout(names, layout_it == map.metadata().end() ? "" : layout_it->second);
   std::printf("checkpoint: %s\nlayout (detected): %s\n", map.Describe().c_str(),
               weights::LayoutName(layout));
   std::map<std::string, std::pair<std::int64_t, std::uint64_t>> by_dtype;  // params, bytes
@@ -58,8 +58,8 @@ void RunInspect(const InspectArgs& args) {
     ++listed;
   }
   if (!args.filter.empty()) std::printf("(%d tensors match '%s')\n", listed, args.filter.c_str());
-  std::printf("total: %zu tensors, %lld parameters (%.4f B), %.3f GB of tensor data\n", names.size(),
-              static_cast<long long>(total), total / 1e9, total_bytes / 1e9);
+  std::printf("total: %zu tensors, %lld parameters (%.4f B), %.3f GB of tensor data\n",
+              names.size(), static_cast<long long>(total), total / 1e9, total_bytes / 1e9);
   for (const auto& [dtype, pb] : by_dtype) {
     std::printf("  %-5s %14lld parameters  %.3f GB\n", dtype.c_str(),
                 static_cast<long long>(pb.first), pb.second / 1e9);
@@ -84,8 +84,9 @@ void AddWeightsCommand(CLI::App& root) {
   auto args = std::make_shared<InspectArgs>();
   CLI::App* inspect = weights->add_subcommand(
       "inspect", "List tensors (name, dtype, shape, parameters), totals and metadata");
-  inspect->add_option("file", args->path,
-                      "a .safetensors file, a *.safetensors.index.json or a checkpoint directory")
+  inspect
+      ->add_option("file", args->path,
+                   "a .safetensors file, a *.safetensors.index.json or a checkpoint directory")
       ->required();
   inspect->add_option("--filter", args->filter, "list only tensors whose name contains this");
   inspect->add_option("--group-depth", args->group_depth,

@@ -10,9 +10,9 @@ namespace foresight::preprocess {
 
 // One camera slot of the model input.
 struct CameraInput {
-  int size = 0;               // square side, pixels
-  std::vector<float> chw;     // 3 x size x size, channel-major, values in [-1, 1]
-  bool valid = false;         // the image mask: false for a missing camera
+  int size = 0;            // square side, pixels
+  std::vector<float> chw;  // 3 x size x size, channel-major, values in [-1, 1]
+  bool valid = false;      // the image mask: false for a missing camera
 };
 
 // uint8 HWC (3 channels) -> float CHW with openpi's scaling, in float32 arithmetic:

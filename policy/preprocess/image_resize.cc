@@ -104,8 +104,8 @@ void CheckImage(const ImageU8& image, int width, int height) {
   FS_CHECK(image.width > 0 && image.height > 0 && image.channels > 0, "cannot resize an empty ",
            image.width, "x", image.height, "x", image.channels, " image");
   FS_CHECK(image.pixels.size() == static_cast<size_t>(image.width) * image.height * image.channels,
-           "image holds ", image.pixels.size(), " bytes, expected ", image.width, "x",
-           image.height, "x", image.channels);
+           "image holds ", image.pixels.size(), " bytes, expected ", image.width, "x", image.height,
+           "x", image.channels);
   FS_CHECK(width > 0 && height > 0, "resize target ", width, "x", height, " must be positive");
 }
 

@@ -76,8 +76,8 @@ NormStatsSet LoadNormStats(const std::string& path) {
     FS_CHECK(s.q01.empty() == s.q99.empty(), where, ": q01 and q99 must both be given or absent");
     FS_CHECK(s.q01.empty() || s.q01.size() == s.mean.size(), where, ".q01 has ", s.q01.size(),
              " values but mean has ", s.mean.size());
-    FS_CHECK(s.q99.size() == s.q01.size(), where, ".q99 has ", s.q99.size(),
-             " values but q01 has ", s.q01.size());
+    FS_CHECK(s.q99.size() == s.q01.size(), where, ".q99 has ", s.q99.size(), " values but q01 has ",
+             s.q01.size());
     set[it.key()] = std::move(s);
   }
   return set;
@@ -115,7 +115,8 @@ std::vector<float> Normalize(const std::vector<float>& x, const NormStats& stats
   const size_t n = std::min(x.size(), static_cast<size_t>(stats.dims()));
   for (size_t i = 0; i < n; ++i) {
     if (mode == NormMode::kQuantile) {
-      y[i] = static_cast<float>((x[i] - stats.q01[i]) / (stats.q99[i] - stats.q01[i] + kEps) * 2.0 - 1.0);
+      y[i] = static_cast<float>((x[i] - stats.q01[i]) / (stats.q99[i] - stats.q01[i] + kEps) * 2.0 -
+                                1.0);
     } else {
       y[i] = static_cast<float>((x[i] - stats.mean[i]) / (stats.std[i] + kEps));
     }
@@ -130,7 +131,8 @@ std::vector<float> Unnormalize(const std::vector<float>& x, const NormStats& sta
   const size_t n = std::min(x.size(), static_cast<size_t>(stats.dims()));
   for (size_t i = 0; i < n; ++i) {
     if (mode == NormMode::kQuantile) {
-      y[i] = static_cast<float>((x[i] + 1.0) / 2.0 * (stats.q99[i] - stats.q01[i] + kEps) + stats.q01[i]);
+      y[i] = static_cast<float>((x[i] + 1.0) / 2.0 * (stats.q99[i] - stats.q01[i] + kEps) +
+                                stats.q01[i]);
     } else {
       y[i] = static_cast<float>(x[i] * (stats.std[i] + kEps) + stats.mean[i]);
     }

@@ -55,7 +55,8 @@ std::string FormatPrompt(const std::string& task, const std::vector<float>& norm
   if (options.format == PromptFormat::kPlain) return clean + "\n";
   FS_CHECK(!normalized_state.empty(), "prompt format discrete_state needs the normalised state");
   std::string state;
-  for (int b : DiscretizeState(normalized_state)) state += (state.empty() ? "" : " ") + std::to_string(b);
+  for (int b : DiscretizeState(normalized_state))
+    state += (state.empty() ? "" : " ") + std::to_string(b);
   return StrCat("Task: ", clean, ", State: ", state, ";\nAction: ");
 }
 
@@ -69,7 +70,8 @@ TokenizedPrompt TokenizePrompt(const Tokenizer& tokenizer, const std::string& ta
     for (int id : tokenizer.Encode(CleanTaskText(task, options.lower_case))) ids.push_back(id);
     for (int id : tokenizer.Encode("\n")) ids.push_back(id);
   } else {
-    for (int id : tokenizer.Encode(FormatPrompt(task, normalized_state, options))) ids.push_back(id);
+    for (int id : tokenizer.Encode(FormatPrompt(task, normalized_state, options)))
+      ids.push_back(id);
   }
   TokenizedPrompt out;
   out.full_tokens = static_cast<int>(ids.size());

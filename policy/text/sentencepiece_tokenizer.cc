@@ -32,8 +32,8 @@ std::vector<int> SentencePieceTokenizer::Encode(const std::string& text) const {
 std::string SentencePieceTokenizer::Decode(const std::vector<int>& ids) const {
   std::vector<int> kept;
   for (int id : ids) {
-    FS_CHECK(id >= 0 && id < vocab_size(), path_, ": token id ", id, " outside [0, ",
-             vocab_size(), ")");
+    FS_CHECK(id >= 0 && id < vocab_size(), path_, ": token id ", id, " outside [0, ", vocab_size(),
+             ")");
     if (id != pad_id() && id != bos_id() && id != eos_id()) kept.push_back(id);
   }
   std::string text;

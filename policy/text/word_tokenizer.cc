@@ -24,8 +24,7 @@ std::string Lower(std::string s) {
 }
 
 bool NoSpaceBefore(const std::string& t) {
-  return t == "," || t == ";" || t == ":" || t == "." || t == ")" || t == "'" ||
-         t == kNewlineToken;
+  return t == "," || t == ";" || t == ":" || t == "." || t == ")" || t == "'" || t == kNewlineToken;
 }
 
 }  // namespace
@@ -83,8 +82,8 @@ WordTokenizer WordTokenizer::Load(const std::string& path) {
     ++line_no;
     if (tokens.empty() && line.rfind("# ", 0) == 0) continue;
     FS_CHECK(!line.empty(), path, ":", line_no, ": empty token line");
-    FS_CHECK(line.find_first_of(" \t\r") == std::string::npos, path, ":", line_no,
-             ": token '", line, "' contains whitespace");
+    FS_CHECK(line.find_first_of(" \t\r") == std::string::npos, path, ":", line_no, ": token '",
+             line, "' contains whitespace");
     tokens.push_back(line);
   }
   return WordTokenizer(std::move(tokens), path);

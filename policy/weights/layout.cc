@@ -33,9 +33,12 @@ std::string CanonicalOpenpi(const std::string& key) {
 
 const char* LayoutName(Layout layout) {
   switch (layout) {
-    case Layout::kForesight: return "foresight";
-    case Layout::kOpenpi: return "openpi";
-    case Layout::kLerobot: return "lerobot";
+    case Layout::kForesight:
+      return "foresight";
+    case Layout::kOpenpi:
+      return "openpi";
+    case Layout::kLerobot:
+      return "lerobot";
   }
   return "?";
 }
@@ -44,15 +47,20 @@ Layout ParseLayout(const std::string& name) {
   for (Layout l : {Layout::kForesight, Layout::kOpenpi, Layout::kLerobot}) {
     if (name == LayoutName(l)) return l;
   }
-  throw Error(StrCat("unknown checkpoint layout '", name,
-                     "' (expected foresight, openpi or lerobot)"));
+  throw Error(
+      StrCat("unknown checkpoint layout '", name, "' (expected foresight, openpi or lerobot)"));
 }
 
 Layout DetectLayout(const std::vector<std::string>& keys, const std::string& layout_metadata) {
   if (!layout_metadata.empty()) return ParseLayout(layout_metadata);
-  bool all_model = !keys.empty();
-  for (const std::string& k : keys) all_model = all_model && StartsWith(k, "model.");
-  return all_model ? Layout::kLerobot : Layout::kOpenpi;
+  // LeRobot files may carry extra top-level tensors (normaliser buffers), so one π0.5 key
+  // under "model." decides.
+  for (const std::string& k : keys) {
+    if (StartsWith(k, "model.paligemma_with_expert.") || StartsWith(k, "model.action_in_proj.")) {
+      return Layout::kLerobot;
+    }
+  }
+  return Layout::kOpenpi;
 }
 
 bool MatchesPattern(const std::string& pattern, const std::string& name) {
@@ -78,8 +86,10 @@ bool MatchesPattern(const std::string& pattern, const std::string& name) {
 
 std::string MapCheckpointKey(Layout layout, const std::string& key) {
   switch (layout) {
-    case Layout::kForesight: return key;
-    case Layout::kOpenpi: return CanonicalOpenpi(key);
+    case Layout::kForesight:
+      return key;
+    case Layout::kOpenpi:
+      return CanonicalOpenpi(key);
     case Layout::kLerobot: {
       std::string k = StartsWith(key, "model.") ? key.substr(6) : key;
       if (StartsWith(k, "action_time_mlp_")) k = "time_mlp_" + k.substr(16);

@@ -26,7 +26,8 @@ Layout ParseLayout(const std::string& name);
 inline constexpr const char* kLayoutMetadataKey = "foresight.layout";
 
 // Guesses the layout: `layout_metadata` (the kLayoutMetadataKey value, "" if absent) wins;
-// otherwise every key under "model." means lerobot, anything else openpi.
+// otherwise a π0.5 key under "model." (model.paligemma_with_expert.*, model.action_in_proj.*)
+// means lerobot, anything else openpi.
 Layout DetectLayout(const std::vector<std::string>& keys, const std::string& layout_metadata);
 
 // The foresight parameter name a checkpoint key maps to.
@@ -39,8 +40,7 @@ bool MatchesPattern(const std::string& pattern, const std::string& name);
 inline constexpr const char* kEmbedTokensKey =
     "paligemma_with_expert.paligemma.model.language_model.embed_tokens.weight";
 inline constexpr const char* kLmHeadKey = "paligemma_with_expert.paligemma.lm_head.weight";
-inline constexpr const char* kExpertLmHeadKey =
-    "paligemma_with_expert.gemma_expert.lm_head.weight";
+inline constexpr const char* kExpertLmHeadKey = "paligemma_with_expert.gemma_expert.lm_head.weight";
 
 }  // namespace foresight::weights
 

@@ -33,9 +33,9 @@ struct LoadReport {
   std::string layout;
   std::int64_t loaded_tensors = 0;
   std::int64_t loaded_elements = 0;
-  std::int64_t converted_tensors = 0;  // dtype differed from the module's and was converted
-  std::vector<std::string> missing;     // module names absent from the checkpoint
-  std::vector<std::string> unexpected;  // checkpoint keys (as in the file) with no module tensor
+  std::int64_t converted_tensors = 0;    // dtype differed from the module's and was converted
+  std::vector<std::string> missing;      // module names absent from the checkpoint
+  std::vector<std::string> unexpected;   // checkpoint keys (as in the file) with no module tensor
   std::vector<std::string> wrong_shape;  // "name: checkpoint [..] vs module [..]"
   std::vector<std::string> notes;        // tied / ignored tensors, conversions
 

@@ -1,6 +1,5 @@
 #include "policy/weights/module_loader.h"
 
-
 #include <algorithm>
 #include <cstring>
 
@@ -26,20 +25,22 @@ bool SameBytes(const TensorRef& a, const TensorRef& b) {
 }
 
 // Resolves tied / unused language-model heads; edits `sources` in place.
-void HandleHeads(const std::map<std::string, at::Tensor>& dest, std::map<std::string, Source>& sources,
-                 const LoadOptions& options, LoadReport& report) {
+void HandleHeads(const std::map<std::string, at::Tensor>& dest,
+                 std::map<std::string, Source>& sources, const LoadOptions& options,
+                 LoadReport& report) {
   const std::string embed = kEmbedTokensKey, head = kLmHeadKey, expert_head = kExpertLmHeadKey;
   const bool want_embed = dest.count(embed) > 0, want_head = dest.count(head) > 0;
   const bool has_embed = sources.count(embed) > 0, has_head = sources.count(head) > 0;
   if (want_embed && !has_embed && has_head) {
     sources[embed] = sources[head];
     report.notes.push_back(StrCat(embed, " taken from ", sources[head].key, " (tied weights)"));
+    if (!want_head) sources.erase(head);
   }
   if (want_head && !has_head && has_embed) {
     sources[head] = sources[embed];
     report.notes.push_back(StrCat(head, " taken from ", sources[embed].key, " (tied weights)"));
   }
-  if (!want_head && has_head) {
+  if (!want_head && sources.count(head) > 0) {
     std::string how = "the module has no lm_head";
     if (has_embed && options.check_tied_lm_head) {
       how += SameBytes(sources[head].ref, sources[embed].ref)
@@ -64,7 +65,8 @@ LoadReport LoadIntoModule(torch::nn::Module& module, const TensorMap& checkpoint
   report.layout = LayoutName(layout);
 
   std::map<std::string, at::Tensor> dest;
-  for (const auto& item : module.named_parameters(/*recurse=*/true)) dest[item.key()] = item.value();
+  for (const auto& item : module.named_parameters(/*recurse=*/true))
+    dest[item.key()] = item.value();
   for (const auto& item : module.named_buffers(/*recurse=*/true)) dest[item.key()] = item.value();
 
   std::map<std::string, Source> sources;
@@ -149,8 +151,10 @@ LoadReport LoadCheckpoint(torch::nn::Module& module, const std::string& path,
 void SaveModule(const torch::nn::Module& module, const std::string& path,
                 const std::map<std::string, std::string>& metadata, std::optional<DType> cast) {
   std::vector<std::pair<std::string, at::Tensor>> tensors;
-  for (const auto& item : module.named_parameters(true)) tensors.emplace_back(item.key(), item.value());
-  for (const auto& item : module.named_buffers(true)) tensors.emplace_back(item.key(), item.value());
+  for (const auto& item : module.named_parameters(true))
+    tensors.emplace_back(item.key(), item.value());
+  for (const auto& item : module.named_buffers(true))
+    tensors.emplace_back(item.key(), item.value());
   std::map<std::string, std::string> meta = metadata;
   meta["format"] = "pt";
   meta[kLayoutMetadataKey] = LayoutName(Layout::kForesight);

@@ -52,13 +52,18 @@ void WriteSafetensors(const std::string& path, const std::vector<TensorSource>& 
     FS_CHECK(names.insert(t.name).second, path, ": tensor '", t.name, "' given twice");
     FS_CHECK(static_cast<bool>(t.write_bytes), path, ": tensor '", t.name, "' has no data");
     const std::uint64_t n = NumBytes(t, path);
-    header[t.name] = {{"dtype", DTypeName(t.dtype)},
-                      {"shape", t.shape},
-                      {"data_offsets", {offset, offset + n}}};
+    header[t.name] = {
+        {"dtype", DTypeName(t.dtype)}, {"shape", t.shape}, {"data_offsets", {offset, offset + n}}};
     sizes.push_back(n);
     offset += n;
   }
-  std::string text = header.dump();
+  std::string text;
+  try {
+    text = header.dump();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(StrCat(path, ": cannot encode the header (tensor names and metadata must be "
+                             "UTF-8): ", e.what()));
+  }
   text.append((8 - text.size() % 8) % 8, ' ');
 
   const std::string tmp = path + ".tmp";

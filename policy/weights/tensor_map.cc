@@ -13,7 +13,8 @@ namespace {
 namespace fs = std::filesystem;
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // Returns shard path -> tensor names the index assigns to it.
@@ -45,7 +46,8 @@ std::map<std::string, std::set<std::string>> ReadIndex(const std::string& path) 
 
 TensorMap TensorMap::FromFiles(std::vector<SafetensorsFile> files) {
   TensorMap map;
-  for (SafetensorsFile& f : files) map.files_.push_back(std::make_unique<SafetensorsFile>(std::move(f)));
+  for (SafetensorsFile& f : files)
+    map.files_.push_back(std::make_unique<SafetensorsFile>(std::move(f)));
   for (const auto& f : map.files_) {
     for (const TensorInfo& t : f->tensors()) {
       auto [it, inserted] = map.refs_.emplace(t.name, TensorRef{f.get(), &t});
@@ -64,8 +66,9 @@ TensorMap TensorMap::Open(const std::string& path) {
     } else if (fs::exists(fs::path(p) / "model.safetensors.index.json")) {
       p = (fs::path(p) / "model.safetensors.index.json").string();
     } else {
-      throw Error(StrCat(path, ": directory holds neither model.safetensors nor "
-                               "model.safetensors.index.json"));
+      throw Error(StrCat(path,
+                         ": directory holds neither model.safetensors nor "
+                         "model.safetensors.index.json"));
     }
   }
   if (!EndsWith(p, ".index.json")) {

@@ -69,9 +69,10 @@ TEST(LoaderMemoryTest, PeakRssGrowsByLessThanOneTensorPerLoad) {
   // 512 MiB of file data passed through; only about one tensor's pages may be resident at once.
   EXPECT_LT(peak_growth_mb, 160) << "peak RSS grew by " << peak_growth_mb << " MiB";
   auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-  std::printf("512 MiB f32 checkpoint: save %.0f ms, load %.0f ms, peak RSS growth %ld MiB "
-              "(%ld MiB without releasing pages)\n",
-              ms(t0, t1), ms(t2, t3), peak_growth_mb, keep_growth_mb);
+  std::printf(
+      "512 MiB f32 checkpoint: save %.0f ms, load %.0f ms, peak RSS growth %ld MiB "
+      "(%ld MiB without releasing pages)\n",
+      ms(t0, t1), ms(t2, t3), peak_growth_mb, keep_growth_mb);
 }
 
 }  // namespace

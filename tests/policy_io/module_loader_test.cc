@@ -27,7 +27,8 @@ std::shared_ptr<testing_util::Node> Source(int seed) {
   return m;
 }
 
-void ExpectSameState(const torch::nn::Module& a, const torch::nn::Module& b, bool via_bf16 = false) {
+void ExpectSameState(const torch::nn::Module& a, const torch::nn::Module& b,
+                     bool via_bf16 = false) {
   const Named sa = StateOf(a), sb = StateOf(b);
   ASSERT_EQ(sa.size(), sb.size());
   for (size_t i = 0; i < sa.size(); ++i) {
@@ -54,7 +55,8 @@ TEST(ModuleLoaderTest, TinyModuleHasOpenpiNames) {
   std::set<std::string> names;
   for (const auto& [n, t] : StateOf(*m)) names.insert(n);
   for (const char* expected :
-       {"paligemma_with_expert.paligemma.model.vision_tower.vision_model.encoder.layers.1.self_attn.q_proj.weight",
+       {"paligemma_with_expert.paligemma.model.vision_tower.vision_model.encoder.layers.1.self_"
+        "attn.q_proj.weight",
         "paligemma_with_expert.paligemma.model.language_model.layers.0.mlp.gate_proj.weight",
         "paligemma_with_expert.gemma_expert.model.layers.1.input_layernorm.dense.bias",
         "paligemma_with_expert.gemma_expert.model.rotary_emb.inv_freq", kEmbedTokensKey,
@@ -152,11 +154,11 @@ TEST(ModuleLoaderTest, MismatchListsEverythingAndLeavesModuleUntouched) {
   std::vector<torch::Tensor> copies;
   for (const auto& [n, t] : before) copies.push_back(t.clone());
   const std::string err = ErrorOf([&] { LoadCheckpoint(*dst, path, Layout::kOpenpi); });
-  for (const char* what : {"3 missing", "1 unexpected", "1 wrongly shaped", path.c_str(),
-                           "time_mlp_in.bias",
-                           "paligemma_with_expert.paligemma.model.language_model.layers.1.mlp.down_proj.weight",
-                           "paligemma_with_expert.gemma_expert.model.layers.1.mlp.down_proj.weight",
-                           "state_proj.weight", "action_in_proj.weight: checkpoint [4, 32] vs module [4, 5]"}) {
+  for (const char* what :
+       {"3 missing", "1 unexpected", "1 wrongly shaped", path.c_str(), "time_mlp_in.bias",
+        "paligemma_with_expert.paligemma.model.language_model.layers.1.mlp.down_proj.weight",
+        "paligemma_with_expert.gemma_expert.model.layers.1.mlp.down_proj.weight",
+        "state_proj.weight", "action_in_proj.weight: checkpoint [4, 32] vs module [4, 5]"}) {
     EXPECT_NE(err.find(what), std::string::npos) << "missing '" << what << "' in:\n" << err;
   }
   for (size_t i = 0; i < before.size(); ++i) EXPECT_TRUE(torch::equal(before[i].second, copies[i]));
@@ -166,7 +168,8 @@ TEST(ModuleLoaderTest, MismatchListsEverythingAndLeavesModuleUntouched) {
   lenient.strict = false;
   EXPECT_THROW(LoadCheckpoint(*dst, path, Layout::kOpenpi, lenient), Error);
   Named fixed_shape;
-  for (auto& [n, t] : state) fixed_shape.emplace_back(n, n == "action_in_proj.weight" ? torch::zeros({4, 5}) : t);
+  for (auto& [n, t] : state)
+    fixed_shape.emplace_back(n, n == "action_in_proj.weight" ? torch::zeros({4, 5}) : t);
   WriteTorchSafetensors(path, fixed_shape);
   const LoadReport r = LoadCheckpoint(*dst, path, Layout::kOpenpi, lenient);
   EXPECT_EQ(r.missing.size(), 3u);
@@ -192,8 +195,9 @@ TEST(ModuleLoaderTest, LongMismatchListsAreTruncated) {
 TEST(ModuleLoaderTest, CollidingKeysAreAnError) {
   const auto src = Source(6);
   Named state = StateOf(*src);
-  state.emplace_back("paligemma_with_expert.paligemma.vision_tower.vision_model.embeddings.patch_embedding.bias",
-                     torch::zeros({6}));  // old spelling of a key that is also present
+  state.emplace_back(
+      "paligemma_with_expert.paligemma.vision_tower.vision_model.embeddings.patch_embedding.bias",
+      torch::zeros({6}));  // old spelling of a key that is also present
   const std::string path = TempPath("collide.safetensors");
   WriteTorchSafetensors(path, state);
   auto dst = MakeTinyPi();

@@ -22,8 +22,8 @@ ImageU8 Pattern(int w, int h) {
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x)
       for (int c = 0; c < 3; ++c)
-        im.Row(y)[x * 3 + c] =
-            static_cast<std::uint8_t>((x * 37 + y * 91 + c * 53 + (x * y * (c + 1)) % 17 * 9) % 256);
+        im.Row(y)[x * 3 + c] = static_cast<std::uint8_t>(
+            (x * 37 + y * 91 + c * 53 + (x * y * (c + 1)) % 17 * 9) % 256);
   return im;
 }
 
@@ -41,11 +41,11 @@ void ExpectMatchesPil(const int (&golden)[N]) {
 }
 
 TEST(ResizeTest, MatchesPillowResizeWithPad) {
-  ExpectMatchesPil(kWide11x7To8x8);      // downscale, pad rows top and bottom
-  ExpectMatchesPil(kWide11x7To16x16);    // upscale, pad rows
-  ExpectMatchesPil(kTall5x13To6x6);      // pad columns
-  ExpectMatchesPil(kSquare9x9To4x4);     // square: plain resize, no padding
-  ExpectMatchesPil(kWide40x24To10x10);   // strong downscale: wide antialiasing support
+  ExpectMatchesPil(kWide11x7To8x8);     // downscale, pad rows top and bottom
+  ExpectMatchesPil(kWide11x7To16x16);   // upscale, pad rows
+  ExpectMatchesPil(kTall5x13To6x6);     // pad columns
+  ExpectMatchesPil(kSquare9x9To4x4);    // square: plain resize, no padding
+  ExpectMatchesPil(kWide40x24To10x10);  // strong downscale: wide antialiasing support
 }
 
 TEST(ResizeTest, NonSquarePadsWithZerosCentred) {
@@ -67,10 +67,10 @@ TEST(CameraInputTest, ScalesToMinusOneOneChwAndMasksMissing) {
   const CameraInput in = PrepareCamera(im, 2);
   ASSERT_TRUE(in.valid);
   ASSERT_EQ(in.chw.size(), 12u);
-  EXPECT_EQ(in.chw[0], -1.0f);       // R of pixel 0
-  EXPECT_EQ(in.chw[4], 1.0f);        // G of pixel 0
+  EXPECT_EQ(in.chw[0], -1.0f);          // R of pixel 0
+  EXPECT_EQ(in.chw[4], 1.0f);           // G of pixel 0
   EXPECT_NEAR(in.chw[8], -0.6f, 1e-6);  // B of pixel 0: 51 / 255 * 2 - 1
-  EXPECT_EQ(in.chw[3], 1.0f);        // R of pixel 3
+  EXPECT_EQ(in.chw[3], 1.0f);           // R of pixel 3
   const CameraInput missing = PrepareCamera(ImageU8{}, 4);
   EXPECT_FALSE(missing.valid);
   ASSERT_EQ(missing.chw.size(), 48u);
@@ -118,8 +118,8 @@ TEST(NormStatsTest, QuantileAndZScoreRoundTrip) {
 TEST(NormStatsTest, ComputeWriteLoadRoundTrip) {
   std::vector<float> samples;
   for (int i = 0; i <= 100; ++i) {
-    samples.push_back(static_cast<float>(i));        // 0..100
-    samples.push_back(static_cast<float>(-2 * i));   // 0..-200
+    samples.push_back(static_cast<float>(i));       // 0..100
+    samples.push_back(static_cast<float>(-2 * i));  // 0..-200
   }
   const NormStats s = ComputeNormStats(samples, 2);
   EXPECT_DOUBLE_EQ(s.mean[0], 50.0);
@@ -147,11 +147,13 @@ TEST(NormStatsTest, LoaderErrorsNameFileAndField) {
   };
   const Case cases[] = {
       {"no_root", R"({"stats": {}})", "'norm_stats'"},
-      {"no_mean", R"({"norm_stats": {"actions": {"std": [1]}}})", "norm_stats.actions.mean is missing"},
+      {"no_mean", R"({"norm_stats": {"actions": {"std": [1]}}})",
+       "norm_stats.actions.mean is missing"},
       {"bad_value", R"({"norm_stats": {"actions": {"mean": [1, "x"], "std": [1, 1]}}})",
        "norm_stats.actions.mean[1] must be a number"},
       {"len", R"({"norm_stats": {"state": {"mean": [1, 2], "std": [1]}}})", "std has 1 values"},
-      {"q_len", R"({"norm_stats": {"state": {"mean": [1], "std": [1], "q01": [0, 0], "q99": [1]}}})",
+      {"q_len",
+       R"({"norm_stats": {"state": {"mean": [1], "std": [1], "q01": [0, 0], "q99": [1]}}})",
        "q01 has 2 values"},
       {"syntax", R"({"norm_stats": )", "not valid JSON"},
   };
@@ -164,7 +166,8 @@ TEST(NormStatsTest, LoaderErrorsNameFileAndField) {
   }
   // null quantiles are allowed (older openpi files): z-score only.
   const std::string path = TempPath("null_q.json");
-  std::ofstream(path) << R"({"norm_stats": {"state": {"mean": [1], "std": [2], "q01": null, "q99": null}}})";
+  std::ofstream(path)
+      << R"({"norm_stats": {"state": {"mean": [1], "std": [2], "q01": null, "q99": null}}})";
   EXPECT_FALSE(LoadNormStats(path).at("state").has_quantiles());
   EXPECT_THROW(LoadNormStats(TempPath("missing.json")), Error);
 }

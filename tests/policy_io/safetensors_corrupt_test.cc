@@ -44,8 +44,9 @@ std::vector<std::uint8_t> ValidFile() {
   static const std::vector<std::uint8_t> bytes = [] {
     std::vector<float> a(12, 1.0f), b(6, 2.0f);
     const std::string path = TempPath("valid.safetensors");
-    WriteSafetensors(path, {BufferSource("layer.a", DType::kF32, {3, 4}, a.data()),
-                            BufferSource("layer.b", DType::kF32, {6}, b.data())},
+    WriteSafetensors(path,
+                     {BufferSource("layer.a", DType::kF32, {3, 4}, a.data()),
+                      BufferSource("layer.b", DType::kF32, {6}, b.data())},
                      {{"k", "v"}});
     return ReadBytes(path);
   }();
@@ -59,8 +60,7 @@ TEST(SafetensorsCorruptTest, ValidFileOpens) {
 }
 
 TEST(SafetensorsCorruptTest, MissingAndEmptyFiles) {
-  ExpectContains(ErrorOf([] { SafetensorsFile::Open(TempPath("does_not_exist")); }),
-                 "cannot open");
+  ExpectContains(ErrorOf([] { SafetensorsFile::Open(TempPath("does_not_exist")); }), "cannot open");
   ExpectContains(OpenError("empty.safetensors", {}), "truncated");
   ExpectContains(OpenError("four.safetensors", {1, 2, 3, 4}), "truncated");
 }
@@ -94,11 +94,11 @@ TEST(SafetensorsCorruptTest, BadJson) {
   ExpectContains(OpenError("bad_json.safetensors", bytes), "not valid JSON");
   ExpectContains(OpenError("not_object.safetensors", Raw("[1, 2]  ", 0)), "JSON object");
   ExpectContains(OpenError("garbage.safetensors", Raw("PK\x03\x04garbage!", 0)), "not valid JSON");
-  ExpectContains(OpenError("dup.safetensors",
-                           Raw(R"({"a":{"dtype":"U8","shape":[1],"data_offsets":[0,1]},)"
-                               R"("a":{"dtype":"U8","shape":[1],"data_offsets":[1,2]}})",
-                               2)),
-                 "names 'a' twice");
+  ExpectContains(
+      OpenError("dup.safetensors", Raw(R"({"a":{"dtype":"U8","shape":[1],"data_offsets":[0,1]},)"
+                                       R"("a":{"dtype":"U8","shape":[1],"data_offsets":[1,2]}})",
+                                       2)),
+      "names 'a' twice");
 }
 
 TEST(SafetensorsCorruptTest, BadEntries) {

@@ -99,7 +99,11 @@ TEST(SafetensorsTest, WriterRejectsBadInput) {
   TensorSource short_src{"y", DType::kF32, {4}, [&](const ByteSink& s) { s(a.data(), 8); }};
   EXPECT_NE(testing_util::ErrorOf([&] { WriteSafetensors(p, {short_src}); }).find("8 of its 16"),
             std::string::npos);
-  EXPECT_FALSE(std::ifstream(p).good());      // nothing left under the final name
+  EXPECT_FALSE(std::ifstream(p).good());  // nothing left under the final name
+  EXPECT_NE(testing_util::ErrorOf([&] {
+              WriteSafetensors(p, {BufferSource("bad\xff", DType::kF32, {4}, a.data())});
+            }).find("UTF-8"),
+            std::string::npos);
   EXPECT_FALSE(std::ifstream(p + ".tmp").good());
   EXPECT_NE(testing_util::ErrorOf([&] {
               WriteSafetensors("/nonexistent_dir/x.safetensors",

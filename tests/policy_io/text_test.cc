@@ -111,12 +111,14 @@ TEST(PromptTest, BosPaddingMaskAndTruncation) {
   const std::vector<float> state = {0.1f, -0.2f, 0.3f, 0.f, 0.f, 0.f, 0.5f, -0.5f};
   const auto d = TokenizePrompt(tok, "turn on the stove", state, opt);
   const std::vector<int> kept(d.ids.begin() + 1, d.ids.begin() + d.num_tokens);
-  EXPECT_EQ(tok.Decode(kept), "Task: turn on the stove, State: 140 102 166 128 128 128 192 64;\nAction:");
+  EXPECT_EQ(tok.Decode(kept),
+            "Task: turn on the stove, State: 140 102 166 128 128 128 192 64;\nAction:");
 }
 
 TEST(SentencePieceTest, TrainTinyModelAndRoundTrip) {
   auto sentences = ReadLines(RepoPath(kInstructions));
-  for (int i = 0; i < 256; ++i) sentences.push_back(StrCat("Task: x, State: ", i, " ", 255 - i, ";"));
+  for (int i = 0; i < 256; ++i)
+    sentences.push_back(StrCat("Task: x, State: ", i, " ", 255 - i, ";"));
   const std::string prefix = TempPath("tiny_spm");
   TrainSentencePiece(sentences, prefix, 400);
   const SentencePieceTokenizer sp(prefix + ".model");

@@ -42,28 +42,33 @@ inline std::shared_ptr<Node> GemmaLayer(int d, bool ada) {
 inline std::shared_ptr<Node> MakeTinyPi(int layers = 2) {
   auto root = std::make_shared<Node>();
   auto pwe = root->Add("paligemma_with_expert", std::make_shared<Node>());
-  auto pg_model = pwe->Add("paligemma", std::make_shared<Node>())->Add("model", std::make_shared<Node>());
+  auto pg_model =
+      pwe->Add("paligemma", std::make_shared<Node>())->Add("model", std::make_shared<Node>());
   auto vision = pg_model->Add("vision_tower", std::make_shared<Node>())
                     ->Add("vision_model", std::make_shared<Node>());
   vision->Add("embeddings", std::make_shared<Node>())
       ->Add("patch_embedding", torch::nn::Conv2d(torch::nn::Conv2dOptions(3, 6, 2).stride(2)));
-  auto vis_layers = vision->Add("encoder", std::make_shared<Node>())->Add("layers", torch::nn::ModuleList());
+  auto vis_layers =
+      vision->Add("encoder", std::make_shared<Node>())->Add("layers", torch::nn::ModuleList());
   for (int i = 0; i < layers; ++i) {
     auto l = std::make_shared<Node>();
     l->Add("self_attn", std::make_shared<Node>())->Add("q_proj", torch::nn::Linear(6, 6));
     l->Add("layer_norm1", torch::nn::LayerNorm(torch::nn::LayerNormOptions({6})));
     vis_layers->push_back(l);
   }
-  pg_model->Add("multi_modal_projector", std::make_shared<Node>())->Add("linear", torch::nn::Linear(6, 6));
+  pg_model->Add("multi_modal_projector", std::make_shared<Node>())
+      ->Add("linear", torch::nn::Linear(6, 6));
   auto lm = pg_model->Add("language_model", std::make_shared<Node>());
   lm->Add("embed_tokens", torch::nn::Embedding(11, 6));
   auto lm_layers = lm->Add("layers", torch::nn::ModuleList());
   for (int i = 0; i < layers; ++i) lm_layers->push_back(GemmaLayer(6, false));
   lm->Add("norm", std::make_shared<Node>())->register_parameter("weight", torch::zeros({6}));
-  auto expert = pwe->Add("gemma_expert", std::make_shared<Node>())->Add("model", std::make_shared<Node>());
+  auto expert =
+      pwe->Add("gemma_expert", std::make_shared<Node>())->Add("model", std::make_shared<Node>());
   auto ex_layers = expert->Add("layers", torch::nn::ModuleList());
   for (int i = 0; i < layers; ++i) ex_layers->push_back(GemmaLayer(4, true));
-  expert->Add("rotary_emb", std::make_shared<Node>())->register_buffer("inv_freq", torch::rand({2}));
+  expert->Add("rotary_emb", std::make_shared<Node>())
+      ->register_buffer("inv_freq", torch::rand({2}));
   root->Add("action_in_proj", torch::nn::Linear(5, 4));
   root->Add("time_mlp_in", torch::nn::Linear(4, 4));
   return root;

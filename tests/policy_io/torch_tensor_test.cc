@@ -76,7 +76,8 @@ TEST(TorchTensorTest, MisalignedDataIsCopiedNotMisread) {
   const std::string path = TempPath("misaligned.safetensors");
   WriteBytes(path, bytes);
   const TensorMap map = OpenOne(path);
-  ASSERT_NE(reinterpret_cast<std::uintptr_t>(map.Find("x").file->Data(*map.Find("x").info)) % 4, 0u);
+  ASSERT_NE(reinterpret_cast<std::uintptr_t>(map.Find("x").file->Data(*map.Find("x").info)) % 4,
+            0u);
   EXPECT_TRUE(torch::equal(ReadTensor(map.Find("x")), torch::tensor({1.5f, -2.25f, 3.0f})));
 }
 
