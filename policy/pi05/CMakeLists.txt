@@ -1,0 +1,24 @@
+# foresight_pi05: the libtorch pi0.5 model (policy/pi05) and the future correction module
+# (policy/correction), plus the torch-free config reader. Only with FORESIGHT_WITH_TORCH.
+if(NOT FORESIGHT_WITH_TORCH)
+  return()
+endif()
+
+add_library(foresight_pi05
+  attention.cc
+  config.cc
+  flow_matching.cc
+  gemma.cc
+  init.cc
+  input_processing.cc
+  joint_forward.cc
+  param_count.cc
+  pi05_model.cc
+  pi05_policy.cc
+  siglip.cc
+  ../correction/correction.cc
+)
+target_link_libraries(foresight_pi05 PUBLIC foresight_policy_api foresight_core ${TORCH_LIBRARIES})
+foresight_target_defaults(foresight_pi05)
+foresight_app_library(foresight_pi05)
+target_compile_definitions(foresight_pi05 PUBLIC FORESIGHT_WITH_PI05=1)
