@@ -17,8 +17,10 @@ add_library(foresight_pi05
   pi05_policy.cc
   siglip.cc
   ../correction/correction.cc
+  ../parity/parity_dump.cc
 )
-target_link_libraries(foresight_pi05 PUBLIC foresight_policy_api foresight_core ${TORCH_LIBRARIES})
+target_link_libraries(foresight_pi05 PUBLIC foresight_policy_api foresight_core ${TORCH_LIBRARIES}
+                      PRIVATE nlohmann_json::nlohmann_json)
 foresight_target_defaults(foresight_pi05)
 foresight_app_library(foresight_pi05)
 target_compile_definitions(foresight_pi05 PUBLIC FORESIGHT_WITH_PI05=1)

@@ -97,7 +97,9 @@ void ValidatePi05Config(const Pi05Config& cfg, const std::string& where) {
 }
 
 Pi05Config LoadPi05Config(const std::string& path) {
-  YamlFields root(LoadYamlFile(path), path);
+  YAML::Node node = LoadYamlFile(path);
+  FS_CHECK(node.IsMap(), path, ": a model config must be a YAML mapping (name, vision, vlm, ...)");
+  YamlFields root(node, path);
   root.RejectUnknown({"name", "vision", "vlm", "expert", "model", "correction"});
   Pi05Config cfg;
   cfg.name = root.Get<std::string>("name", cfg.name);

@@ -36,30 +36,35 @@ void Fill(torch::Tensor& p, const std::string& name, std::uint64_t seed, Kind ki
   p.copy_(cpu);
 }
 
+void InitOne(torch::nn::Module& m, const std::string& key, std::uint64_t seed, double std,
+             bool faithful) {
+  const std::string prefix = key.empty() ? "" : key + ".";
+  const bool is_layer_norm = dynamic_cast<torch::nn::LayerNormImpl*>(&m) != nullptr;
+  const bool is_gemma_norm = dynamic_cast<GemmaNormImpl*>(&m) != nullptr;
+  // adaRMS modulation layers are zero-initialised in openpi (the norm starts as plain RMS).
+  const bool is_adarms_dense = key.size() >= 6 && key.compare(key.size() - 6, 6, ".dense") == 0;
+  for (auto& p : m.named_parameters(/*recurse=*/false)) {
+    const std::string name = prefix + p.key();
+    torch::Tensor t = p.value();
+    Kind kind = Kind::kNormal;
+    if (is_layer_norm) {
+      kind = p.key() == "weight" ? Kind::kOne : Kind::kZero;
+    } else if (is_gemma_norm || is_adarms_dense || p.key() == "bias") {
+      kind = Kind::kZero;
+    }
+    // Norm weights get a larger spread in tests so their effect is visible.
+    const double spread = (is_layer_norm || is_gemma_norm) ? 0.1 : std;
+    Fill(t, name, seed, kind, std, spread, faithful);
+  }
+}
+
 }  // namespace
 
 void InitModuleParameters(torch::nn::Module& root, std::uint64_t seed, double std, bool faithful) {
-  for (const auto& item : root.named_modules("", /*include_self=*/true)) {
-    const std::string prefix = item.key().empty() ? "" : item.key() + ".";
-    torch::nn::Module& m = *item.value();
-    const bool is_layer_norm = dynamic_cast<torch::nn::LayerNormImpl*>(&m) != nullptr;
-    const bool is_gemma_norm = dynamic_cast<GemmaNormImpl*>(&m) != nullptr;
-    // adaRMS modulation layers are zero-initialised in openpi (the norm starts as plain RMS).
-    const bool is_adarms_dense = item.key().size() >= 6 &&
-                                 item.key().compare(item.key().size() - 6, 6, ".dense") == 0;
-    for (auto& p : m.named_parameters(/*recurse=*/false)) {
-      const std::string name = prefix + p.key();
-      torch::Tensor t = p.value();
-      Kind kind = Kind::kNormal;
-      if (is_layer_norm) {
-        kind = p.key() == "weight" ? Kind::kOne : Kind::kZero;
-      } else if (is_gemma_norm || is_adarms_dense || p.key() == "bias") {
-        kind = Kind::kZero;
-      }
-      // Norm weights get a larger spread in tests so their effect is visible.
-      const double spread = (is_layer_norm || is_gemma_norm) ? 0.1 : std;
-      Fill(t, name, seed, kind, std, spread, faithful);
-    }
+  // include_self = false: the root may still be under construction (no shared_ptr yet).
+  InitOne(root, "", seed, std, faithful);
+  for (const auto& item : root.named_modules("", /*include_self=*/false)) {
+    InitOne(*item.value(), item.key(), seed, std, faithful);
   }
 }
 

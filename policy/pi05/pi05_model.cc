@@ -123,11 +123,11 @@ Pi05ModelImpl::Suffix Pi05ModelImpl::EmbedSuffix(const torch::Tensor& x_t, const
 
 torch::Tensor Pi05ModelImpl::ActionsFromHidden(const torch::Tensor& suffix_hidden) {
   torch::Tensor h = suffix_hidden.narrow(1, suffix_hidden.size(1) - cfg_.chunk_len, cfg_.chunk_len);
-  // openpi projects actions out in fp32.
-  auto w = action_out_proj->weight;
-  torch::Tensor out = torch::nn::functional::linear(
-      h.to(torch::kFloat), w.to(torch::kFloat), action_out_proj->bias.to(torch::kFloat));
-  return w.scalar_type() == torch::kDouble ? action_out_proj->forward(h) : out;
+  const auto& w = action_out_proj->weight;
+  if (w.scalar_type() == torch::kDouble) return action_out_proj->forward(h);
+  // openpi projects actions out in fp32 even when the model runs in bf16.
+  return torch::nn::functional::linear(h.to(torch::kFloat), w.to(torch::kFloat),
+                                       action_out_proj->bias.to(torch::kFloat));
 }
 
 torch::Tensor Pi05ModelImpl::Velocity(const PrefixCache& prefix, const torch::Tensor& x_t,

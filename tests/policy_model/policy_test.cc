@@ -1,0 +1,121 @@
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "policy/pi05/pi05_policy.h"
+#include "tests/policy_model/test_util.h"
+
+namespace foresight::pi05 {
+namespace {
+
+ImageU8 Image(int w, int h, int seed) {
+  ImageU8 img;
+  img.width = w;
+  img.height = h;
+  img.pixels.resize(static_cast<size_t>(w) * h * 3);
+  Rng rng(seed);
+  for (auto& p : img.pixels) p = static_cast<std::uint8_t>(rng.Below(256));
+  return img;
+}
+
+Observation Obs() {
+  Observation o;
+  o.agentview = Image(40, 30, 1);
+  o.wrist = Image(32, 32, 2);
+  for (int i = 0; i < kProprioDim; ++i) o.proprio[i] = 0.1 * i;
+  return o;
+}
+
+std::unique_ptr<Pi05Policy> TinyPolicy(bool state = false) {
+  Pi05Config cfg = testing::TinyConfig();
+  cfg.state_conditioning = state;
+  auto p = MakeRandomPi05Policy(cfg, 3);
+  // Random (non-faithful) weights so time, future tokens and state all matter.
+  p->model()->InitParameters({3, false});
+  return p;
+}
+
+TEST(Pi05PolicyTest, SameSeedSameActionsBitForBit) {
+  auto policy = TinyPolicy();
+  EXPECT_EQ(policy->capabilities().chunk_len, 6);
+  EXPECT_TRUE(policy->capabilities().future_correction);
+  auto prefix = policy->EncodePrefix(Obs(), "pick up the bowl");
+  DenoiseRequest req;
+  req.noise_seed = 42;
+  ActionChunk a = policy->Denoise(*prefix, req);
+  ActionChunk b = policy->Denoise(*prefix, req);
+  ASSERT_EQ(a.size(), 6u);
+  EXPECT_EQ(a, b);
+  auto prefix2 = policy->EncodePrefix(Obs(), "pick up the bowl");
+  EXPECT_EQ(policy->Denoise(*prefix2, req), a);
+  req.noise_seed = 43;
+  EXPECT_NE(policy->Denoise(*prefix, req), a);
+  EXPECT_NE(policy->Denoise(*policy->EncodePrefix(Obs(), "open the drawer"), DenoiseRequest{}),
+            policy->Denoise(*prefix, DenoiseRequest{}));
+}
+
+TEST(Pi05PolicyTest, MissingCameraIsMasked) {
+  auto policy = TinyPolicy();
+  Observation o = Obs();
+  o.wrist = ImageU8{};
+  PrefixInputs in = policy->MakePrefixInputs(o, "x");
+  EXPECT_TRUE(in.image_masks[0][0].item<bool>());
+  EXPECT_FALSE(in.image_masks[0][1].item<bool>());
+  EXPECT_EQ(in.tokens[0][0].item<int64_t>(), 2);  // BOS
+  EXPECT_TRUE(in.token_mask[0][1].item<bool>());
+  EXPECT_FALSE(in.token_mask[0][2].item<bool>());
+  EXPECT_LE(in.images.max().item<float>(), 1.f);
+  EXPECT_GE(in.images.min().item<float>(), -1.f);
+}
+
+TEST(Pi05PolicyTest, FutureTokensAndGuidance) {
+  auto policy = TinyPolicy();
+  auto prefix = policy->EncodePrefix(Obs(), "pick");
+  ActionChunk committed(3, NoOpAction());
+  FuturePrediction fp = policy->PredictFuture(*prefix, Obs().proprio, committed);
+  ASSERT_NE(fp.tokens, nullptr);
+  EXPECT_TRUE(std::isfinite(fp.confidence));
+  DenoiseRequest req;
+  ActionChunk plain = policy->Denoise(*prefix, req);
+  req.future = fp.tokens.get();
+  ActionChunk with_future = policy->Denoise(*prefix, req);
+  EXPECT_NE(plain, with_future);
+  // RTC: guidance toward a target moves the guided indices toward it.
+  InpaintGuidance g;
+  g.target.assign(6, Action{0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5});
+  g.weights = {1, 1, 1, 0.5, 0, 0};
+  DenoiseRequest greq;
+  greq.guidance = &g;
+  ActionChunk guided = policy->Denoise(*prefix, greq);
+  double e_plain = 0, e_guided = 0;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < kActionDim; ++j) {
+      e_plain += std::pow(plain[i][j] - 0.5, 2);
+      e_guided += std::pow(guided[i][j] - 0.5, 2);
+    }
+  }
+  EXPECT_LT(e_guided, 0.5 * e_plain);
+  ActionChunk too_long(20, NoOpAction());
+  EXPECT_THROW(policy->PredictFuture(*prefix, Obs().proprio, too_long), Error);
+}
+
+TEST(Pi05PolicyTest, StateConditioning) {
+  auto policy = TinyPolicy(/*state=*/true);
+  EXPECT_TRUE(policy->capabilities().state_conditioning);
+  auto prefix = policy->EncodePrefix(Obs(), "pick");
+  Proprio s1 = Obs().proprio, s2 = s1;
+  s2[0] += 1.0;
+  DenoiseRequest req;
+  req.state = &s1;
+  ActionChunk a = policy->Denoise(*prefix, req);
+  req.state = &s2;
+  EXPECT_NE(policy->Denoise(*prefix, req), a);
+  req.state = nullptr;
+  EXPECT_THROW(policy->Denoise(*prefix, req), Error);
+  auto plain = TinyPolicy(false);
+  auto pp = plain->EncodePrefix(Obs(), "pick");
+  req.state = &s1;
+  EXPECT_THROW(plain->Denoise(*pp, req), Error);
+}
+
+}  // namespace
+}  // namespace foresight::pi05
