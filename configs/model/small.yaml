@@ -1,18 +1,20 @@
 # The pi0.5 architecture scaled down to train on one H100 in ~15 minutes and run one full
 # inference (prefix + 10 Euler steps) on one CPU core in < 50 ms. 2 cameras at 128^2 with
-# 16 px patches = 64 tokens each, a 32-token prompt (small shipped tokenizer).
+# 16 px patches = 64 tokens each, a 32-token prompt (small shipped tokenizer). MLP widths are 3x
+# (ViT 576, VLM 768) rather than Gemma's 8x to stay inside the CPU budget: measure with
+# `source scripts/env.sh && build/app/foresight model forward --config configs/model/small.yaml`.
 name: small
 vision:
   image_size_px: 128
   patch_size_px: 16
   width: 192
   depth: 4
-  mlp_dim: 768
+  mlp_dim: 576
   num_heads: 3
 vlm:
   width: 256
   depth: 4
-  mlp_dim: 1024
+  mlp_dim: 768
   num_heads: 4
   num_kv_heads: 1
   head_dim: 64

@@ -51,22 +51,29 @@ torch::Tensor MultiHeadAttention(const torch::Tensor& q, const torch::Tensor& k,
   return out.reshape({b, hq, tq, d});
 }
 
-torch::Tensor ApplyRope(const torch::Tensor& x, const torch::Tensor& positions, double base) {
-  const int64_t d = x.size(-1);
-  const int64_t half = d / 2;
-  const auto compute = x.scalar_type() == torch::kDouble ? torch::kDouble : torch::kFloat;
-  auto opts = torch::TensorOptions().dtype(compute).device(x.device());
+RopeTable MakeRope(const torch::Tensor& positions, int64_t head_dim, double base,
+                   torch::ScalarType dtype) {
+  const auto compute = dtype == torch::kDouble ? torch::kDouble : torch::kFloat;
+  auto opts = torch::TensorOptions().dtype(compute).device(positions.device());
   // inv_freq_i = base^(-2i/D), as HF's arange(0, D, 2) / D.
   torch::Tensor inv_freq =
-      torch::pow(base, torch::arange(0, d, 2, opts) / static_cast<double>(d)).reciprocal();
-  torch::Tensor angle = positions.to(compute).unsqueeze(-1) * inv_freq;  // [B, T, half]
-  torch::Tensor cos = angle.cos().unsqueeze(1);                          // [B, 1, T, half]
-  torch::Tensor sin = angle.sin().unsqueeze(1);
-  torch::Tensor xf = x.to(compute);
+      torch::pow(base, torch::arange(0, head_dim, 2, opts) / static_cast<double>(head_dim))
+          .reciprocal();
+  torch::Tensor angle = positions.to(compute).unsqueeze(-1) * inv_freq;  // [B, T, D/2]
+  return {angle.cos().unsqueeze(1), angle.sin().unsqueeze(1)};
+}
+
+torch::Tensor ApplyRope(const torch::Tensor& x, const RopeTable& rope) {
+  const int64_t half = x.size(-1) / 2;
+  torch::Tensor xf = x.to(rope.cos.scalar_type());
   torch::Tensor x1 = xf.narrow(-1, 0, half);
   torch::Tensor x2 = xf.narrow(-1, half, half);
-  torch::Tensor out = torch::cat({x1 * cos - x2 * sin, x2 * cos + x1 * sin}, -1);
+  torch::Tensor out = torch::cat({x1 * rope.cos - x2 * rope.sin, x2 * rope.cos + x1 * rope.sin}, -1);
   return out.to(x.scalar_type());
+}
+
+torch::Tensor ApplyRope(const torch::Tensor& x, const torch::Tensor& positions, double base) {
+  return ApplyRope(x, MakeRope(positions, x.size(-1), base, x.scalar_type()));
 }
 
 torch::Tensor SplitHeads(const torch::Tensor& x, int num_heads) {

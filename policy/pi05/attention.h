@@ -29,7 +29,15 @@ torch::Tensor MultiHeadAttention(const torch::Tensor& q, const torch::Tensor& k,
                                  const torch::Tensor& v, const torch::Tensor& mask, double scale);
 
 // Rotary position embedding, half-split pairing (dim i with dim i + D/2), as Gemma/HF.
-// x: [B, H, T, D]; positions: [B, T] int64. Angles computed in fp32 (fp64 for double input).
+// cos/sin tables [B, 1, T, D/2] for positions [B, T] int64, in fp32 (fp64 when dtype is double).
+struct RopeTable {
+  torch::Tensor cos;
+  torch::Tensor sin;
+};
+RopeTable MakeRope(const torch::Tensor& positions, int64_t head_dim, double base,
+                   torch::ScalarType dtype);
+// x: [B, H, T, D] -> rotated x in x's dtype.
+torch::Tensor ApplyRope(const torch::Tensor& x, const RopeTable& rope);
 torch::Tensor ApplyRope(const torch::Tensor& x, const torch::Tensor& positions, double base);
 
 // [B, T, H*D] -> [B, H, T, D].

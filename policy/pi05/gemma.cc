@@ -38,11 +38,11 @@ GemmaAttentionImpl::GemmaAttentionImpl(const GemmaConfig& c) : cfg(c) {
 }
 
 std::tuple<torch::Tensor, torch::Tensor, torch::Tensor> GemmaAttentionImpl::Qkv(
-    const torch::Tensor& x, const torch::Tensor& positions) {
+    const torch::Tensor& x, const RopeTable& rope) {
   torch::Tensor q = SplitHeads(q_proj->forward(x), cfg.num_heads);
   torch::Tensor k = SplitHeads(k_proj->forward(x), cfg.num_kv_heads);
   torch::Tensor v = SplitHeads(v_proj->forward(x), cfg.num_kv_heads);
-  return {ApplyRope(q, positions, cfg.rope_base), ApplyRope(k, positions, cfg.rope_base), v};
+  return {ApplyRope(q, rope), ApplyRope(k, rope), v};
 }
 
 GemmaMlpImpl::GemmaMlpImpl(const GemmaConfig& c) {

@@ -15,6 +15,7 @@
 
 #include <tuple>
 
+#include "policy/pi05/attention.h"
 #include "policy/pi05/config.h"
 
 namespace foresight::pi05 {
@@ -41,10 +42,10 @@ TORCH_MODULE(GemmaNorm);
 class GemmaAttentionImpl : public torch::nn::Module {
  public:
   explicit GemmaAttentionImpl(const GemmaConfig& cfg);
-  // x: [B, T, W], positions [B, T] -> q [B, Hq, T, D] (RoPE applied, not yet scaled),
-  // k [B, Hkv, T, D] (RoPE applied), v [B, Hkv, T, D].
+  // x: [B, T, W], RoPE tables for its positions -> q [B, Hq, T, D] (RoPE applied, not yet
+  // scaled), k [B, Hkv, T, D] (RoPE applied), v [B, Hkv, T, D].
   std::tuple<torch::Tensor, torch::Tensor, torch::Tensor> Qkv(const torch::Tensor& x,
-                                                              const torch::Tensor& positions);
+                                                              const RopeTable& rope);
   torch::nn::Linear q_proj{nullptr}, k_proj{nullptr}, v_proj{nullptr}, o_proj{nullptr};
   GemmaConfig cfg;
 };

@@ -21,7 +21,9 @@ JointOutput JointForward(const std::vector<StreamInput>& streams, const torch::T
   const double scale = 1.0 / std::sqrt(static_cast<double>(ref.head_dim));
   std::vector<torch::Tensor> x;
   std::vector<int64_t> lengths;
+  std::vector<RopeTable> ropes;  // once per pass, not per layer
   for (const auto& s : streams) {
+    ropes.push_back(MakeRope(s.positions, ref.head_dim, s.model->cfg.rope_base, s.x.scalar_type()));
     TORCH_CHECK(s.model->cfg.depth == depth && s.model->cfg.head_dim == ref.head_dim,
                 "streams must have equal depth and head_dim");
     x.push_back(s.x);
@@ -39,7 +41,7 @@ JointOutput JointForward(const std::vector<StreamInput>& streams, const torch::T
     for (size_t i = 0; i < streams.size(); ++i) {
       GemmaDecoderLayerImpl& l = streams[i].model->layer(layer);
       auto [h, gate] = l.input_layernorm->forward(x[i], streams[i].cond);
-      auto [q, k, v] = l.self_attn->Qkv(h, streams[i].positions);
+      auto [q, k, v] = l.self_attn->Qkv(h, ropes[i]);
       qs.push_back(q);
       ks.push_back(k);
       vs.push_back(v);
