@@ -15,9 +15,10 @@
 //   6. every object spawns drop_height_m above its support, and the scene is settled by
 //      simulation with the robot and the fixture joints held fixed; a sample whose objects
 //      moved, tipped or kept moving, or whose goal already holds, is redrawn (next attempt).
-// The sampling radius is the asset's horizontal radius clamped to [0.02, 0.03] m: LIBERO's
+// The sampling radius is the asset's horizontal radius clamped to [0.02, 0.025] m: LIBERO's
 // assets declare ~0.025 m (their horizontal_radius_site), not their true size, and it is that
-// value that sets LIBERO's spreads (+-1.5 cm for bowls in 2 cm regions).
+// value that sets LIBERO's spreads (+-1.5 cm for bowls and plates in 2 cm regions, items in the
+// 5 cm LIBERO-Object slots almost fixed).
 #ifndef FORESIGHT_SIM_TASKS_INIT_SAMPLER_H_
 #define FORESIGHT_SIM_TASKS_INIT_SAMPLER_H_
 
@@ -42,9 +43,9 @@ struct InitSamplerOptions {
   double robot_joint_noise_rad = 0.05;  // uniform +- on each arm joint
   double drop_height_m = 0.01;          // spawn gap above the support (LIBERO: 0.01)
   double min_sampling_radius_m = 0.02;  // clamp of the asset radius used for table regions
-  double max_sampling_radius_m = 0.03;
+  double max_sampling_radius_m = 0.025;
   int placement_tries = 5000;           // LIBERO's rejection-sampling budget
-  double settle_time_s = 0.6;           // physics time to let objects come to rest
+  double settle_time_s = 0.4;           // physics time to let objects come to rest
   // Acceptance after settling.
   double max_settle_xy_shift_m = 0.03;
   double max_settle_drop_m = 0.04;      // below the spawn height minus the drop gap
@@ -52,7 +53,7 @@ struct InitSamplerOptions {
   // Over the last drift_window_s of settling no object origin may move more than this.
   // (A drift test, not a velocity test: round-bottomed objects keep a harmless contact
   // jitter of ~1 rad/s at sub-millimetre amplitude.)
-  double drift_window_s = 0.2;
+  double drift_window_s = 0.15;
   double max_final_drift_m = 0.003;
 };
 
