@@ -75,9 +75,13 @@ std::string TaskScene::BuildXml(const TaskSpec& task, const std::vector<FixtureP
     fragments.push_back(BuildAsset(task.fixtures[i].category, task.fixtures[i].name,
                                    {fixtures[i].pos_m, fixtures[i].yaw_rad}));
   }
+  int stacked = 0;
   for (const auto& o : task.objects) {
-    fragments.push_back(
-        BuildAsset(o.category, o.name, DefaultObjectPose(task, o, fixtures, frame)));
+    AssetPose pose = DefaultObjectPose(task, o, fixtures, frame);
+    // Stacked objects sharing a support would overlap in qpos0 (Env's default state): raise
+    // each one by its own 25 cm.
+    if (o.placement.kind != Placement::Kind::kOnTableRegion) pose.pos[2] += 0.25 * stacked++;
+    fragments.push_back(BuildAsset(o.category, o.name, pose));
   }
   XmlFragment own;
   for (const auto& r : task.regions) {

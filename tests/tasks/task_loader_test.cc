@@ -2,6 +2,7 @@
 // and value in the message.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
@@ -58,8 +59,12 @@ goal:
   - [On, plate_1, main_table/stove_front_region]
 )";
 
+// Each test writes into its own folder: ctest runs the tests of this file in parallel.
 std::string WriteTask(const std::string& text, const std::string& name = "03_test.yaml") {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string dir = ::testing::TempDir() + "task_loader_test_" +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name;
   std::ofstream(path) << text;
   return path;
 }
