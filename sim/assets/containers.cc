@@ -11,8 +11,7 @@ constexpr GeomRole kVis = GeomRole::kVisual;
 constexpr GeomRole kSolid = GeomRole::kSolid;
 
 // Cylinder inertia (solid), kg m^2.
-void CylinderInertial(AssetWriter& w, double mass_kg, double radius, double height,
-                      double com_z) {
+void CylinderInertial(AssetWriter& w, double mass_kg, double radius, double height, double com_z) {
   const double ixx = mass_kg * (3 * radius * radius + height * height) / 12.0;
   w.Inertial({0, 0, com_z}, mass_kg, {ixx, ixx, 0.5 * mass_kg * radius * radius});
 }
@@ -21,7 +20,7 @@ struct MugStyle {
   double radius_m;
   double height_m;
   Rgba body;
-  Rgba band;      // upper outer band (alpha 0: none)
+  Rgba band;  // upper outer band (alpha 0: none)
   Rgba handle;
   double mass_kg;
 };
@@ -32,20 +31,30 @@ void BuildMug(AssetWriter& w, const MugStyle& s) {
   w.Material("handle", s.handle, 0.5, 0.6);
   CylinderInertial(w, s.mass_kg, r, h, 0.4 * h);
   w.LatheVisual("body_mesh",
-                {{0, 0}, {r - 0.005, 0}, {r - 0.001, 0.003}, {r, 0.008}, {r, h - 0.002},
-                 {r - 0.002, h}, {r - 0.0045, h}, {r - 0.0055, h - 0.003}, {r - 0.0055, 0.012},
-                 {r - 0.01, 0.009}, {0, 0.009}},
+                {{0, 0},
+                 {r - 0.005, 0},
+                 {r - 0.001, 0.003},
+                 {r, 0.008},
+                 {r, h - 0.002},
+                 {r - 0.002, h},
+                 {r - 0.0045, h},
+                 {r - 0.0055, h - 0.003},
+                 {r - 0.0055, 0.012},
+                 {r - 0.01, 0.009},
+                 {0, 0.009}},
                 "body", 40);
   if (s.band[3] > 0) {
     w.Material("band", s.band, 0.5, 0.6);
     w.LatheVisual("band_mesh",
-                  {{r + 0.0004, 0.55 * h}, {r + 0.0004, h - 0.003}, {r - 0.001, h - 0.003},
+                  {{r + 0.0004, 0.55 * h},
+                   {r + 0.0004, h - 0.003},
+                   {r - 0.001, h - 0.003},
                    {r - 0.001, 0.55 * h}},
                   "band", 40);
   }
   // Collision: base disk, wall ring, handle (kept solid so it shows and can be grasped).
   w.Cylinder(r - 0.002, 0.0045, {0, 0, 0.0045}, "", kCol);
-  w.CollisionRing(16, {r - 0.0025, 0.009}, {r - 0.0025, h}, 0.0025);
+  w.CollisionRing(12, {r - 0.0025, 0.009}, {r - 0.0025, h}, 0.0025);
   const double reach = 0.032;  // handle outer face beyond the body
   const double hz0 = 0.25 * h, hz1 = 0.8 * h;
   w.Box({0.5 * reach, 0.006, 0.005}, {r + 0.5 * reach - 0.002, 0, hz1}, "handle", kSolid);
@@ -60,14 +69,25 @@ void BuildAkitaBlackBowl(AssetWriter& w) {
   w.Material("glaze", {0.05, 0.05, 0.055, 1}, 0.8, 0.8, 0.05);
   CylinderInertial(w, 0.15, 0.05, 0.05, 0.02);
   w.LatheVisual("mesh",
-                {{0, 0}, {0.026, 0}, {0.030, 0.004}, {0.036, 0.008}, {0.044, 0.018},
-                 {0.050, 0.032}, {0.053, 0.046}, {0.0535, 0.051}, {0.0495, 0.051},
-                 {0.049, 0.046}, {0.0462, 0.033}, {0.0405, 0.020}, {0.032, 0.0105},
-                 {0.020, 0.0075}, {0, 0.007}},
+                {{0, 0},
+                 {0.026, 0},
+                 {0.030, 0.004},
+                 {0.036, 0.008},
+                 {0.044, 0.018},
+                 {0.050, 0.032},
+                 {0.053, 0.046},
+                 {0.0535, 0.051},
+                 {0.0495, 0.051},
+                 {0.049, 0.046},
+                 {0.0462, 0.033},
+                 {0.0405, 0.020},
+                 {0.032, 0.0105},
+                 {0.020, 0.0075},
+                 {0, 0.007}},
                 "glaze", 40);
   w.Cylinder(0.030, 0.0035, {0, 0, 0.0035}, "", kCol);
-  w.CollisionRing(16, {0.031, 0.006}, {0.0445, 0.024}, 0.0025);
-  w.CollisionRing(16, {0.0445, 0.024}, {0.0515, 0.051}, 0.0025);
+  w.CollisionRing(12, {0.031, 0.006}, {0.0445, 0.024}, 0.0025);
+  w.CollisionRing(12, {0.0445, 0.024}, {0.0515, 0.051}, 0.0025);
 }
 
 void BuildPlate(AssetWriter& w) {
@@ -75,12 +95,20 @@ void BuildPlate(AssetWriter& w) {
   w.Material("porcelain", {0.95, 0.95, 0.93, 1}, 0.6, 0.7);
   CylinderInertial(w, 0.2, 0.065, 0.015, 0.006);
   w.LatheVisual("mesh",
-                {{0, 0}, {0.045, 0}, {0.048, 0.003}, {0.052, 0.005}, {0.060, 0.009},
-                 {0.069, 0.017}, {0.069, 0.019}, {0.066, 0.019}, {0.058, 0.0115},
-                 {0.050, 0.0085}, {0, 0.0075}},
+                {{0, 0},
+                 {0.045, 0},
+                 {0.048, 0.003},
+                 {0.052, 0.005},
+                 {0.060, 0.009},
+                 {0.069, 0.017},
+                 {0.069, 0.019},
+                 {0.066, 0.019},
+                 {0.058, 0.0115},
+                 {0.050, 0.0085},
+                 {0, 0.0075}},
                 "porcelain", 48);
   w.Cylinder(0.050, 0.00375, {0, 0, 0.00375}, "", kCol);
-  w.CollisionRing(20, {0.050, 0.0065}, {0.0675, 0.0175}, 0.0018);
+  w.CollisionRing(14, {0.050, 0.0065}, {0.0675, 0.0175}, 0.0018);
 }
 
 void BuildRamekin(AssetWriter& w) {
@@ -89,14 +117,19 @@ void BuildRamekin(AssetWriter& w) {
   w.Material("rim", {0.45, 0.25, 0.12, 1}, 0.7, 0.8);
   CylinderInertial(w, 0.15, 0.044, 0.042, 0.015);
   w.LatheVisual("mesh",
-                {{0, 0}, {0.040, 0}, {0.0425, 0.003}, {0.0445, 0.036}, {0.0445, 0.042},
-                 {0.0405, 0.042}, {0.0395, 0.008}, {0, 0.008}},
+                {{0, 0},
+                 {0.040, 0},
+                 {0.0425, 0.003},
+                 {0.0445, 0.036},
+                 {0.0445, 0.042},
+                 {0.0405, 0.042},
+                 {0.0395, 0.008},
+                 {0, 0.008}},
                 "porcelain", 40);
-  w.LatheVisual("rim_mesh",
-                {{0.0449, 0.034}, {0.0449, 0.0424}, {0.0401, 0.0424}, {0.0401, 0.034}}, "rim",
-                40);
+  w.LatheVisual("rim_mesh", {{0.0449, 0.034}, {0.0449, 0.0424}, {0.0401, 0.0424}, {0.0401, 0.034}},
+                "rim", 40);
   w.Cylinder(0.0425, 0.004, {0, 0, 0.004}, "", kCol);
-  w.CollisionRing(16, {0.0425, 0.008}, {0.0425, 0.042}, 0.002);
+  w.CollisionRing(12, {0.0425, 0.008}, {0.0425, 0.042}, 0.002);
 }
 
 void BuildPorcelainMug(AssetWriter& w) {
@@ -108,8 +141,8 @@ void BuildRedCoffeeMug(AssetWriter& w) {
 }
 
 void BuildWhiteYellowMug(AssetWriter& w) {
-  BuildMug(w, {0.053, 0.103, {0.97, 0.97, 0.96, 1}, {0.98, 0.8, 0.1, 1}, {0.98, 0.8, 0.1, 1},
-               0.28});
+  BuildMug(w,
+           {0.053, 0.103, {0.97, 0.97, 0.96, 1}, {0.98, 0.8, 0.1, 1}, {0.98, 0.8, 0.1, 1}, 0.28});
 }
 
 void BuildBasket(AssetWriter& w) {
@@ -138,11 +171,16 @@ void BuildFrypan(AssetWriter& w) {
   w.Material("handle", {0.05, 0.05, 0.05, 1}, 0.2, 0.2);
   w.Inertial({-0.03, 0, 0.02}, 0.4, {0.002, 0.004, 0.005});
   w.LatheVisual("mesh",
-                {{0, 0}, {0.085, 0}, {0.09, 0.004}, {0.102, 0.045}, {0.099, 0.045},
-                 {0.087, 0.007}, {0, 0.006}},
+                {{0, 0},
+                 {0.085, 0},
+                 {0.09, 0.004},
+                 {0.102, 0.045},
+                 {0.099, 0.045},
+                 {0.087, 0.007},
+                 {0, 0.006}},
                 "iron", 48);
   w.Cylinder(0.088, 0.003, {0, 0, 0.003}, "", kCol);
-  w.CollisionRing(24, {0.0885, 0.006}, {0.1, 0.045}, 0.002);
+  w.CollisionRing(16, {0.0885, 0.006}, {0.1, 0.045}, 0.002);
   const double pitch = 0.17;  // handle rises away from the pan
   w.Box({0.077, 0.012, 0.006}, {-0.176, 0, 0.043}, "handle", kSolid, QuatY(pitch));
 }
@@ -153,8 +191,16 @@ void BuildMokaPot(AssetWriter& w) {
   w.Material("handle", {0.06, 0.06, 0.06, 1}, 0.2, 0.2);
   w.Inertial({-0.004, 0, 0.06}, 0.3, {0.0006, 0.0006, 0.0003});
   w.LatheVisual("mesh",
-                {{0, 0}, {0.0405, 0}, {0.0405, 0.064}, {0.029, 0.076}, {0.029, 0.082},
-                 {0.034, 0.088}, {0.037, 0.136}, {0.025, 0.145}, {0.008, 0.147}, {0.008, 0.152},
+                {{0, 0},
+                 {0.0405, 0},
+                 {0.0405, 0.064},
+                 {0.029, 0.076},
+                 {0.029, 0.082},
+                 {0.034, 0.088},
+                 {0.037, 0.136},
+                 {0.025, 0.145},
+                 {0.008, 0.147},
+                 {0.008, 0.152},
                  {0, 0.152}},
                 "alu", 8);
   w.Cylinder(0.0385, 0.034, {0, 0, 0.034}, "", kCol);

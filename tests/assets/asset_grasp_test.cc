@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <memory>
 
@@ -37,9 +38,13 @@ XmlFragment Gripper(const std::array<double, 3>& start, bool horizontal) {
                 (horizontal ? "0.70710678 0.70710678 0 0" : "1 0 0 0") + "\">\n" +
                 "<geom type=\"box\" size=\"0.012 0.05 0.01\" pos=\"0 0 0.06\" mass=\"0.5\"/>\n"
                 "<body name=\"f1\"><joint name=\"f1\" type=\"slide\" axis=\"0 1 0\" "
-                "limited=\"true\" range=\"0 0.04\" damping=\"20\"/>" + finger + "</body>\n"
+                "limited=\"true\" range=\"0 0.04\" damping=\"20\"/>" +
+                finger +
+                "</body>\n"
                 "<body name=\"f2\"><joint name=\"f2\" type=\"slide\" axis=\"0 -1 0\" "
-                "limited=\"true\" range=\"0 0.04\" damping=\"20\"/>" + finger + "</body>\n"
+                "limited=\"true\" range=\"0 0.04\" damping=\"20\"/>" +
+                finger +
+                "</body>\n"
                 "</body>\n</body>\n";
   f.contacts = "<exclude body1=\"f1\" body2=\"f2\"/>\n";
   return f;
@@ -143,12 +148,12 @@ TEST_P(DrawerHandle, GripperPullsDrawerOpenAndPushesItShut) {
   }
   ASSERT_TRUE(rig->ok());
   rig->Go({0.4, 0, 0, 0, 0, open});
-  rig->Go({1.0, in[0], in[1], in[2], 0, open});          // fingers around the bar
-  rig->Go({0.5, in[0], in[1], in[2], 0, 0.0});           // close on it
-  rig->Go({2.5, in[0], in[1] - 0.155, in[2], 0, 0.0});   // pull toward -y
+  rig->Go({1.0, in[0], in[1], in[2], 0, open});         // fingers around the bar
+  rig->Go({0.5, in[0], in[1], in[2], 0, 0.0});          // close on it
+  rig->Go({2.5, in[0], in[1] - 0.155, in[2], 0, 0.0});  // pull toward -y
   rig->Go({0.5, in[0], in[1] - 0.155, in[2], 0, 0.0});
   EXPECT_LT(rig->Q(joint), -0.14) << "Open test fails after pulling the handle";
-  rig->Go({2.5, in[0], in[1] + 0.008, in[2], 0, 0.0});   // push back past closed
+  rig->Go({2.5, in[0], in[1] + 0.008, in[2], 0, 0.0});  // push back past closed
   rig->Go({0.5, in[0], in[1] + 0.008, in[2], 0, 0.0});
   EXPECT_GT(rig->Q(joint), 0.0) << "Close test fails after pushing the handle";
   EXPECT_EQ(rig->Warnings(), 0);
@@ -183,12 +188,28 @@ TEST(KnobFin, GripperTurnsStoveOn) {
   Rig rig({BuildAsset("flat_stove", "stove", {{0, 0, 0}, 0})}, {0, 0, 0.047 + 0.08});
   ASSERT_TRUE(rig.ok());
   rig.Go({0.4, 0, 0, 0, 0, 0.03});
-  rig.Go({1.0, 0, 0, -0.08, 0, 0.03});   // fingers either side of the fin
-  rig.Go({0.5, 0, 0, -0.08, 0, 0.0});    // pinch
-  rig.Go({1.5, 0, 0, -0.08, 0.9, 0.0});  // twist
+  rig.Go({1.0, 0, 0, -0.08, 0, 0.03});    // fingers either side of the fin
+  rig.Go({0.5, 0, 0, -0.08, 0, 0.0});     // pinch
+  rig.Go({1.5, 0, 0, -0.08, 0.9, 0.0});   // twist
   rig.Go({0.5, 0, 0, -0.08, 0.9, 0.03});  // release
   rig.Go({0.5, 0, 0, 0.0, 0.9, 0.03});    // lift away
   EXPECT_GE(rig.Q("stove/knob"), 0.5) << "TurnOn test fails after twisting the fin";
+  EXPECT_EQ(rig.Warnings(), 0);
+}
+
+// LIBERO-Goal task 5 pushes the plate across the table: it slides flat, without tipping.
+TEST(PlatePush, ClosedGripperPushesPlateFlat) {
+  // Fingertips 1 cm above the table, just outside the rim at -y, hand narrow side first.
+  Rig rig({BuildAsset("plate", "obj", {{0, 0, 0}, 0})}, {0, -0.069 - 0.02, 0.01 + 0.08});
+  ASSERT_TRUE(rig.ok());
+  const double yaw = M_PI / 2;
+  rig.Go({0.5, 0, 0, 0, yaw, 0.0});
+  rig.Go({1.0, 0, 0, -0.08, yaw, 0.0});
+  rig.Go({3.0, 0, 0.15, -0.08, yaw, 0.0});  // push 13 cm past first contact
+  rig.Go({0.5, 0, 0.15, -0.08, yaw, 0.0});
+  EXPECT_GT(rig.Pos("obj")[1], 0.10) << "plate did not slide";
+  EXPECT_LT(std::abs(rig.Pos("obj")[0]), 0.02) << "plate veered";
+  EXPECT_LT(std::abs(rig.Pos("obj")[2]), 0.003) << "plate lifted or tipped";
   EXPECT_EQ(rig.Warnings(), 0);
 }
 
@@ -215,9 +236,12 @@ TEST_P(Picking, LiftsTenCentimetresWithoutSlipping) {
   rig.Go({1.0, 0, 0, -above + 0.10, p.yaw, 0.0});
   rig.Go({1.0, 0, 0, -above + 0.10, p.yaw, 0.0});  // hold
   const double obj_rise = rig.Pos("obj")[2] - z0, grip_rise = rig.Pos("g")[2] - g0;
+  std::printf("%s: lifted %.4f m, slip %.4f m\n", p.category.c_str(), obj_rise,
+              grip_rise - obj_rise);
   EXPECT_GT(obj_rise, 0.08) << p.category << " was not lifted";
-  // MuJoCo's soft contacts let a pinched object creep; 2 s of lifting and holding measured
-  // 0.3-1.4 cm with the default pyramidal cone (less with cone="elliptic" impratio="10").
+  // MuJoCo's soft contacts let a pinched object creep: over 2 s of lifting and holding we
+  // measured 2-14 mm with the default pyramidal cone, and 0.1-6 mm (bowl rim 11 mm) with
+  // cone="elliptic" impratio="10" (set GRASP_OPTION='cone="elliptic" impratio="10" ').
   EXPECT_LT(grip_rise - obj_rise, 0.02) << p.category << " slipped in the grasp";
   EXPECT_EQ(rig.Warnings(), 0);
 }
@@ -236,12 +260,12 @@ const Pick kPicks[] = {
     {"bbq_sauce", {0, 0, 0.07}, M_PI / 2, 0.025},
     {"wine_bottle", {0, 0, 0.125}, 0, 0.02},
     {"black_book", {0, 0, 0.09}, M_PI / 2, 0.03},
-    {"akita_black_bowl", {0.049, 0, 0.03}, M_PI / 2, 0.012},    // pinch the rim wall
+    {"akita_black_bowl", {0.049, 0, 0.03}, M_PI / 2, 0.012},  // pinch the rim wall
     {"glazed_rim_porcelain_ramekin", {0.042, 0, 0.022}, M_PI / 2, 0.012},
-    {"porcelain_mug", {-0.045, 0, 0.07}, M_PI / 2, 0.012},      // rim opposite the handle
+    {"porcelain_mug", {-0.045, 0, 0.07}, M_PI / 2, 0.012},  // rim opposite the handle
     {"white_yellow_mug", {-0.051, 0, 0.07}, M_PI / 2, 0.012},
     {"red_coffee_mug", {-0.044, 0, 0.09}, M_PI / 2, 0.012},
-    {"moka_pot", {0, 0, 0.105}, 0, 0.04},                        // upper chamber
+    {"moka_pot", {0, 0, 0.105}, 0, 0.04},  // upper chamber
 };
 
 INSTANTIATE_TEST_SUITE_P(Objects, Picking, ::testing::ValuesIn(kPicks),
