@@ -34,10 +34,14 @@ std::vector<const TaskSpec*> Select(const std::string& suite, const std::string&
 
 const char* PlacementText(const sim::Placement& p) {
   switch (p.kind) {
-    case sim::Placement::Kind::kOnTableRegion: return "on table region";
-    case sim::Placement::Kind::kOnInstance: return "on";
-    case sim::Placement::Kind::kOnSite: return "on";
-    case sim::Placement::Kind::kInSite: return "in";
+    case sim::Placement::Kind::kOnTableRegion:
+      return "on table region";
+    case sim::Placement::Kind::kOnInstance:
+      return "on";
+    case sim::Placement::Kind::kOnSite:
+      return "on";
+    case sim::Placement::Kind::kInSite:
+      return "in";
   }
   return "?";
 }
@@ -92,8 +96,9 @@ void AddTasksCommand(CLI::App& root) {
   auto check_task = std::make_shared<std::string>();
   auto check_state = std::make_shared<int>(0);
   CLI::App* check = cmd->add_subcommand(
-      "check", "Build each task's scene at a stored init state; the goal must be false at the "
-               "start and after the 10 settle steps");
+      "check",
+      "Build each task's scene at a stored init state; the goal must be false at the "
+      "start and after the 10 settle steps");
   check->add_option("--suite", *check_suite, "only this suite");
   check->add_option("--task", *check_task, "only this task");
   check->add_option("--state", *check_state, "stored init state index")->capture_default_str();
@@ -101,8 +106,8 @@ void AddTasksCommand(CLI::App& root) {
     int bad = 0;
     for (const TaskSpec* t : Select(*check_suite, *check_task)) {
       const auto states = sim::LoadEvalInitStates(*t);
-      FS_CHECK(*check_state >= 0 && *check_state < static_cast<int>(states.size()),
-               "--state ", *check_state, " out of range (", states.size(), " stored)");
+      FS_CHECK(*check_state >= 0 && *check_state < static_cast<int>(states.size()), "--state ",
+               *check_state, " out of range (", states.size(), " stored)");
       const sim::TaskStartCheck c = sim::CheckTaskStart(*t, states[*check_state]);
       std::printf("%-48s %s  nq %3d nv %3d  build %.2f s%s%s\n", t->id.c_str(),
                   c.ok ? "ok  " : "FAIL", c.nq, c.nv, c.build_s, c.ok ? "" : "  ",
@@ -136,10 +141,9 @@ void AddTasksCommand(CLI::App& root) {
       }
       const std::string path = sim::InitStatePath(*t);
       sim::WriteInitStates(path, *t, generator.shape(), states);
-      const double s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::fprintf(stderr, "\r%-48s %d states, %d attempts, %.1f s -> %s\n", t->id.c_str(),
-                   *count, attempts, s, path.c_str());
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "\r%-48s %d states, %d attempts, %.1f s -> %s\n", t->id.c_str(), *count,
+                   attempts, s, path.c_str());
     }
   });
 }

@@ -8,8 +8,8 @@ namespace {
 const std::vector<ArticulationRule>& Rules() {
   static const std::vector<ArticulationRule> rules = {
       // 3-drawer cabinets: slide joints, range [-0.16, 0.01] m, negative = pulled out.
-      {"wooden_cabinet", true, "", kDrawerOpenBelowM, kDrawerClosedAboveM, -0.16, -0.14, false,
-       0, 0},
+      {"wooden_cabinet", true, "", kDrawerOpenBelowM, kDrawerClosedAboveM, -0.16, -0.14, false, 0,
+       0},
       {"white_cabinet", true, "", kDrawerOpenBelowM, kDrawerClosedAboveM, -0.16, -0.14, false, 0,
        0},
       // Microwave door hinge, range [-2.094, 0] rad, negative = open.

@@ -9,9 +9,9 @@
 namespace foresight::sim {
 
 // Tolerances of LIBERO's tests.
-inline constexpr double kOnObjectMaxXyDistM = 0.03;  // On(a, b): |xy(a) - xy(b)| < 3 cm
-inline constexpr double kOnRegionBelowM = 0.005;     // slab: s_z - 5 mm < d_z
-inline constexpr double kOnRegionAboveM = 0.10;      //       d_z < s_z + 10 cm
+inline constexpr double kOnObjectMaxXyDistM = 0.03;    // On(a, b): |xy(a) - xy(b)| < 3 cm
+inline constexpr double kOnRegionBelowM = 0.005;       // slab: s_z - 5 mm < d_z
+inline constexpr double kOnRegionAboveM = 0.10;        //       d_z < s_z + 10 cm
 inline constexpr double kInRegionLowerZSlackM = 0.01;  // In: lower z bound lowered by 1 cm
 
 // True iff an active contact (d->contact[0..ncon)) joins a geom of body tree `root_a` with a

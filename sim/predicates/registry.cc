@@ -63,10 +63,18 @@ class JointPredicate : public Predicate {
       const double q = d->qpos[adr];
       bool v = false;
       switch (test_) {
-        case Test::kOpen: v = q < r.open_below; break;
-        case Test::kClose: v = q > r.closed_above; break;
-        case Test::kOn: v = q >= r.on_at_least; break;
-        case Test::kOff: v = q < r.off_below; break;
+        case Test::kOpen:
+          v = q < r.open_below;
+          break;
+        case Test::kClose:
+          v = q > r.closed_above;
+          break;
+        case Test::kOn:
+          v = q >= r.on_at_least;
+          break;
+        case Test::kOff:
+          v = q < r.off_below;
+          break;
       }
       any = any || v;
       all = all && v;
@@ -114,9 +122,12 @@ std::string Lower(std::string s) {
 
 const char* KindName(ArgKind k) {
   switch (k) {
-    case ArgKind::kEntity: return "an object or fixture";
-    case ArgKind::kRegion: return "a region '<instance>/<region>'";
-    case ArgKind::kEntityOrRegion: return "an instance or a region";
+    case ArgKind::kEntity:
+      return "an object or fixture";
+    case ArgKind::kRegion:
+      return "a region '<instance>/<region>'";
+    case ArgKind::kEntityOrRegion:
+      return "an instance or a region";
   }
   return "?";
 }
@@ -127,8 +138,10 @@ const std::vector<PredicateInfo>& Predicates() {
   using K = ArgKind;
   using T = JointPredicate::Test;
   static const std::vector<PredicateInfo> table = {
-      {"On", {K::kEntity, K::kEntityOrRegion},
-       "a rests on object b (contact, z(b) <= z(a), xy < 3 cm) or in region b's slab", &BindOn},
+      {"On",
+       {K::kEntity, K::kEntityOrRegion},
+       "a rests on object b (contact, z(b) <= z(a), xy < 3 cm) or in region b's slab",
+       &BindOn},
       {"In", {K::kEntity, K::kRegion}, "a's origin inside region b's box", &BindIn},
       {"Open", {K::kEntityOrRegion}, "drawer region or microwave open", &BindJoint<T::kOpen>},
       {"Close", {K::kEntityOrRegion}, "drawer region or microwave closed", &BindJoint<T::kClose>},
@@ -154,16 +167,16 @@ void CheckAtomShape(const Atom& atom) {
     throw Error(StrCat("unknown predicate '", atom.predicate, "' in ", AtomToString(atom),
                        " (known: ", known, ")"));
   }
-  FS_CHECK(atom.args.size() == info->args.size(), AtomToString(atom), ": ", info->name,
-           " takes ", info->args.size(), " argument(s), got ", atom.args.size());
+  FS_CHECK(atom.args.size() == info->args.size(), AtomToString(atom), ": ", info->name, " takes ",
+           info->args.size(), " argument(s), got ", atom.args.size());
   for (size_t i = 0; i < atom.args.size(); ++i) {
     const std::string& a = atom.args[i];
     FS_CHECK(!a.empty() && a.front() != '/' && a.back() != '/', AtomToString(atom),
              ": malformed name '", a, "'");
     const bool region = IsRegionName(a);
     const ArgKind k = info->args[i];
-    FS_CHECK(k == ArgKind::kEntityOrRegion || region == (k == ArgKind::kRegion),
-             AtomToString(atom), ": argument ", i + 1, " '", a, "' must be ", KindName(k));
+    FS_CHECK(k == ArgKind::kEntityOrRegion || region == (k == ArgKind::kRegion), AtomToString(atom),
+             ": argument ", i + 1, " '", a, "' must be ", KindName(k));
   }
 }
 
@@ -176,8 +189,7 @@ std::unique_ptr<Predicate> BindAtom(const Atom& atom, const SceneIndex& index) {
   }
 }
 
-Conjunction::Conjunction(const std::vector<Atom>& atoms, const SceneIndex& index)
-    : atoms_(atoms) {
+Conjunction::Conjunction(const std::vector<Atom>& atoms, const SceneIndex& index) : atoms_(atoms) {
   for (const auto& a : atoms) bound_.push_back(BindAtom(a, index));
 }
 

@@ -6,10 +6,14 @@ namespace foresight::sim {
 
 const char* EpisodeStatusName(EpisodeStatus s) {
   switch (s) {
-    case EpisodeStatus::kRunning: return "running";
-    case EpisodeStatus::kSuccess: return "success";
-    case EpisodeStatus::kTimeout: return "timeout";
-    case EpisodeStatus::kFailed: return "failed";
+    case EpisodeStatus::kRunning:
+      return "running";
+    case EpisodeStatus::kSuccess:
+      return "success";
+    case EpisodeStatus::kTimeout:
+      return "timeout";
+    case EpisodeStatus::kFailed:
+      return "failed";
   }
   return "?";
 }
@@ -48,8 +52,8 @@ EpisodeStatus Episode::Reset() {
 }
 
 EpisodeStatus Episode::Step(const Action& action) {
-  FS_CHECK(status_ == EpisodeStatus::kRunning, scene_->task().id, ": Step after the episode ended (",
-           EpisodeStatusName(status_), ")");
+  FS_CHECK(status_ == EpisodeStatus::kRunning, scene_->task().id,
+           ": Step after the episode ended (", EpisodeStatusName(status_), ")");
   const StepResult r = env_.Step(action);
   scene_->UpdateVisuals(env_.mutable_data());
   ++total_steps_;

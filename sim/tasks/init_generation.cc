@@ -82,8 +82,8 @@ InitState InitStateGenerator::Generate(SeedStream stream, int i, int* attempts_o
     try {
       const auto placed = PlaceScene(task_, model_, data_, scene_->index(), frame,
                                      AssetPlacementGeometry, home, options_.sampler, rng);
-      last_reason = SettleAndCheck(model_, data_, scene_->index(), scene_->goal(), placed,
-                                   options_.sampler);
+      last_reason =
+          SettleAndCheck(model_, data_, scene_->index(), scene_->goal(), placed, options_.sampler);
     } catch (const Error& e) {
       last_reason = e.what();
     }

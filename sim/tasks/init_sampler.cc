@@ -134,8 +134,8 @@ std::vector<PlacedObject> PlaceScene(const TaskSpec& task, const mjModel* m, mjD
   for (const auto& o : task.objects) {
     if (o.placement.kind != Placement::Kind::kOnTableRegion) continue;
     const TableRegion& r = *task.FindRegion(o.placement.target);
-    const double rs = Clamp(geometry(o.category).horizontal_radius_m,
-                            options.min_sampling_radius_m, options.max_sampling_radius_m);
+    const double rs = Clamp(geometry(o.category).horizontal_radius_m, options.min_sampling_radius_m,
+                            options.max_sampling_radius_m);
     const double shrink = task.shrink_regions_by_radius ? rs : 0.0;
     bool ok = false;
     double x = 0, y = 0;
@@ -143,9 +143,8 @@ std::vector<PlacedObject> PlaceScene(const TaskSpec& task, const mjModel* m, mjD
       // lo may exceed hi: numpy's uniform(low, high) then samples the inverted window.
       x = rng.Uniform(r.x_m[0] + shrink, r.x_m[1] - shrink) + arena.workspace_offset_m[0];
       y = rng.Uniform(r.y_m[0] + shrink, r.y_m[1] - shrink) + arena.workspace_offset_m[1];
-      ok = std::none_of(circles.begin(), circles.end(), [&](const Circle& c) {
-        return std::hypot(c.x - x, c.y - y) < c.r + rs;
-      });
+      ok = std::none_of(circles.begin(), circles.end(),
+                        [&](const Circle& c) { return std::hypot(c.x - x, c.y - y) < c.r + rs; });
     }
     FS_CHECK(ok, task.file, ": cannot place '", o.name, "' in region '", r.name, "' after ",
              options.placement_tries, " tries without overlapping another object");
@@ -185,8 +184,8 @@ std::vector<PlacedObject> PlaceScene(const TaskSpec& task, const mjModel* m, mjD
         z_start = c[2] + half_z + (o.placement.kind == Placement::Kind::kOnSite ? 0.10 : 0.0);
       }
       const double surface = SurfaceBelow(m, d, x, y, z_start, g.horizontal_radius_m);
-      FS_CHECK(std::isfinite(surface), task.file, ": nothing below '", o.name, "' at (", x, ", ",
-               y, ") to place it ", o.placement.target);
+      FS_CHECK(std::isfinite(surface), task.file, ": nothing below '", o.name, "' at (", x, ", ", y,
+               ") to place it ", o.placement.target);
       const std::array<double, 3> pos = {x, y, surface + options.drop_height_m};
       SetFreePose(m, d, o.name, pos, 0.0);
       placed.push_back({o.name, pos, surface});
@@ -200,9 +199,8 @@ std::vector<PlacedObject> PlaceScene(const TaskSpec& task, const mjModel* m, mjD
   return placed;
 }
 
-std::string SettleAndCheck(const mjModel* m, mjData* d,
-                           const SceneIndex& index, const Conjunction& goal,
-                           const std::vector<PlacedObject>& placed,
+std::string SettleAndCheck(const mjModel* m, mjData* d, const SceneIndex& index,
+                           const Conjunction& goal, const std::vector<PlacedObject>& placed,
                            const InitSamplerOptions& options) {
   // Joints held fixed: everything that is not an object's free joint.
   std::vector<int> held;

@@ -44,12 +44,12 @@ struct InitSamplerOptions {
   double drop_height_m = 0.01;          // spawn gap above the support (LIBERO: 0.01)
   double min_sampling_radius_m = 0.02;  // clamp of the asset radius used for table regions
   double max_sampling_radius_m = 0.025;
-  int placement_tries = 5000;           // LIBERO's rejection-sampling budget
-  double settle_time_s = 0.4;           // physics time to let objects come to rest
+  int placement_tries = 5000;  // LIBERO's rejection-sampling budget
+  double settle_time_s = 0.4;  // physics time to let objects come to rest
   // Acceptance after settling.
   double max_settle_xy_shift_m = 0.03;
-  double max_settle_drop_m = 0.04;      // below the spawn height minus the drop gap
-  double min_upright_cos = 0.94;        // cos 20 deg between body z and world z
+  double max_settle_drop_m = 0.04;  // below the spawn height minus the drop gap
+  double min_upright_cos = 0.94;    // cos 20 deg between body z and world z
   // Over the last drift_window_s of settling no object origin may move more than this.
   // (A drift test, not a velocity test: round-bottomed objects keep a harmless contact
   // jitter of ~1 rad/s at sub-millimetre amplitude.)
@@ -92,9 +92,8 @@ std::vector<PlacedObject> PlaceScene(const TaskSpec& task, const mjModel* m, mjD
 // value, then zeroes velocities. Returns "" if the settled scene passes the checks, else why
 // not ("akita_black_bowl_1 tipped over (cos 0.31)"). `m` may be a copy of the index's model
 // with edited fixture poses (same element ids).
-std::string SettleAndCheck(const mjModel* m, mjData* d,
-                           const SceneIndex& index, const Conjunction& goal,
-                           const std::vector<PlacedObject>& placed,
+std::string SettleAndCheck(const mjModel* m, mjData* d, const SceneIndex& index,
+                           const Conjunction& goal, const std::vector<PlacedObject>& placed,
                            const InitSamplerOptions& options);
 
 // The qpos addresses of joints that belong to no task instance (the robot's), in model order.

@@ -53,8 +53,8 @@ double RoundForStorage(double v) {
 }
 
 std::uint64_t InitStateSeed(const TaskSpec& task, SeedStream stream, int i, int attempt) {
-  return SeedFor({static_cast<std::uint64_t>(stream), Fnv1a(task.id),
-                  static_cast<std::uint64_t>(i), static_cast<std::uint64_t>(attempt)});
+  return SeedFor({static_cast<std::uint64_t>(stream), Fnv1a(task.id), static_cast<std::uint64_t>(i),
+                  static_cast<std::uint64_t>(attempt)});
 }
 
 std::string InitStatePath(const TaskSpec& task) {

@@ -13,12 +13,12 @@
 namespace foresight::sim {
 
 struct TaskStartCheck {
-  bool ok = false;              // built, physics fine, goal false at both points
-  bool goal_at_start = false;   // right after Reset
+  bool ok = false;               // built, physics fine, goal false at both points
+  bool goal_at_start = false;    // right after Reset
   bool goal_after_wait = false;  // after the 10 no-op steps
   std::vector<bool> atoms_after_wait;
   int nq = 0, nv = 0;
-  double build_s = 0;  // scene build + compile time
+  double build_s = 0;   // scene build + compile time
   std::string problem;  // why !ok
 };
 

@@ -25,8 +25,8 @@ CategoryCatalog AssetCategoryCatalog() {
 const std::vector<TaskSpec>& AllTasks() {
   static std::once_flag once;
   static std::vector<TaskSpec> tasks;
-  std::call_once(once, [] { tasks = LoadTaskDirectory(RepoPath("scenes/tasks"),
-                                                      AssetCategoryCatalog()); });
+  std::call_once(
+      once, [] { tasks = LoadTaskDirectory(RepoPath("scenes/tasks"), AssetCategoryCatalog()); });
   return tasks;
 }
 

@@ -57,7 +57,8 @@ PlacementGeometry AssetPlacementGeometry(const std::string& category) {
 
 std::map<std::string, double> RobotHomeJoints() {
   std::map<std::string, double> home;
-  for (int i = 0; i < RobotNames::kArmDof; ++i) home[RobotNames::kArmJoints[i]] = kRobotStartJoints[i];
+  for (int i = 0; i < RobotNames::kArmDof; ++i)
+    home[RobotNames::kArmJoints[i]] = kRobotStartJoints[i];
   home[RobotNames::kFingerJoint1] = kFingerOpenM;
   home[RobotNames::kFingerJoint2] = -kFingerOpenM;
   return home;

@@ -39,9 +39,11 @@ std::map<std::string, std::string> TaskSpec::Categories() const {
 }
 
 std::string TableNameForArena(const std::string& arena) {
-  static const std::map<std::string, std::string> kTables = {
-      {"tabletop", "main_table"},         {"kitchen", "kitchen_table"}, {"floor", "floor"},
-      {"living_room", "living_room_table"}, {"study", "study_table"}};
+  static const std::map<std::string, std::string> kTables = {{"tabletop", "main_table"},
+                                                             {"kitchen", "kitchen_table"},
+                                                             {"floor", "floor"},
+                                                             {"living_room", "living_room_table"},
+                                                             {"study", "study_table"}};
   auto it = kTables.find(arena);
   FS_CHECK(it != kTables.end(), "unknown arena '", arena,
            "' (known: tabletop, kitchen, floor, living_room, study)");
@@ -113,8 +115,9 @@ struct Loader {
     }
     if (catalog.is_fixture) {
       FS_CHECK(catalog.is_fixture(inst.category) == fixture, f.Where("category"), ": '",
-               inst.category, "' is ", fixture ? "a movable object: list it under objects"
-                                               : "a fixture: list it under fixtures");
+               inst.category, "' is ",
+               fixture ? "a movable object: list it under objects"
+                       : "a fixture: list it under fixtures");
     }
     const bool on = f.Has("on"), in = f.Has("in");
     FS_CHECK(on != in, f.Where(on ? "in" : "on"), ": give exactly one placement, 'on' or 'in'");
@@ -122,8 +125,7 @@ struct Loader {
     const std::string target = f.Get<std::string>(key);
     inst.placement.target = target;
     if (!IsRegionName(target)) {
-      FS_CHECK(on, f.Where(key), ": 'in' needs a region '<instance>/<region>', got '", target,
-               "'");
+      FS_CHECK(on, f.Where(key), ": 'in' needs a region '<instance>/<region>', got '", target, "'");
       inst.placement.kind = Placement::Kind::kOnInstance;
     } else if (InstanceOf(target) == spec.table) {
       FS_CHECK(on, f.Where(key), ": use 'on' for table regions ('", target, "')");
@@ -160,8 +162,8 @@ struct Loader {
     const auto entries = top.Sequence("objects");
     for (size_t i = 0; i < spec.objects.size(); ++i) {
       const InstanceSpec& o = spec.objects[i];
-      const std::string where = entries[i].Where(o.placement.kind == Placement::Kind::kInSite
-                                                     ? "in" : "on");
+      const std::string where =
+          entries[i].Where(o.placement.kind == Placement::Kind::kInSite ? "in" : "on");
       if (o.placement.kind == Placement::Kind::kOnTableRegion) continue;
       CheckName(where, o.placement.target);
       FS_CHECK(InstanceOf(o.placement.target) != o.name, where, ": '", o.name,
@@ -190,7 +192,8 @@ struct Loader {
       Atom atom;
       try {
         atom.predicate = list[i][0].as<std::string>();
-        for (size_t k = 1; k < list[i].size(); ++k) atom.args.push_back(list[i][k].as<std::string>());
+        for (size_t k = 1; k < list[i].size(); ++k)
+          atom.args.push_back(list[i][k].as<std::string>());
       } catch (const YAML::Exception&) {
         throw Error(StrCat(where, ": atom entries must be names"));
       }
@@ -271,10 +274,11 @@ TaskSpec LoadTaskFile(const std::string& path, const CategoryCatalog& catalog) {
 }
 
 int SuiteOrder(const std::string& suite) {
-  static const std::vector<std::string> kOrder = {"libero_spatial", "libero_object",
-                                                  "libero_goal", "libero_10"};
+  static const std::vector<std::string> kOrder = {"libero_spatial", "libero_object", "libero_goal",
+                                                  "libero_10"};
   auto it = std::find(kOrder.begin(), kOrder.end(), suite);
-  return it == kOrder.end() ? static_cast<int>(kOrder.size()) : static_cast<int>(it - kOrder.begin());
+  return it == kOrder.end() ? static_cast<int>(kOrder.size())
+                            : static_cast<int>(it - kOrder.begin());
 }
 
 std::vector<TaskSpec> LoadTaskDirectory(const std::string& dir, const CategoryCatalog& catalog) {

@@ -22,9 +22,9 @@ namespace foresight::sim {
 // A rectangle on the arena's support surface where things are placed, or a goal zone.
 // Coordinates are in the table frame (the workspace offset of the arena is added at build time).
 struct TableRegion {
-  std::string name;              // e.g. "plate_region"
-  std::array<double, 2> x_m;     // [min, max]
-  std::array<double, 2> y_m;     // [min, max]
+  std::string name;                              // e.g. "plate_region"
+  std::array<double, 2> x_m;                     // [min, max]
+  std::array<double, 2> y_m;                     // [min, max]
   std::optional<std::array<double, 2>> yaw_rad;  // yaw range applied to what is placed here
 };
 

@@ -56,8 +56,8 @@ std::string TaskName(const ::testing::TestParamInfo<int>& info) {
   return id;
 }
 
-INSTANTIATE_TEST_SUITE_P(Registry, AllTasksTest,
-                         ::testing::Range(0, RegisteredTaskCount()), TaskName);
+INSTANTIATE_TEST_SUITE_P(Registry, AllTasksTest, ::testing::Range(0, RegisteredTaskCount()),
+                         TaskName);
 
 }  // namespace
 }  // namespace foresight::sim

@@ -1,8 +1,9 @@
 // The episode protocol (libero-spec.md 2.2) and task-scene runtime on real task scenes.
+#include "sim/tasks/episode.h"
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
-#include "sim/tasks/episode.h"
 #include "sim/tasks/init_generation.h"
 #include "sim/tasks/task_registry.h"
 
@@ -66,8 +67,8 @@ TEST(EpisodeTest, StartsOpenDrawerAndStoveOnFromTheirInitAtoms) {
     ep.Reset();
     const auto open = BindAtom({"Open", {"wooden_cabinet_1/top_region"}}, l.scene->index());
     EXPECT_TRUE(open->Holds(l.scene->model()->raw(), ep.env().data()));
-    const auto in = BindAtom({"In", {"akita_black_bowl_1", "wooden_cabinet_1/top_region"}},
-                             l.scene->index());
+    const auto in =
+        BindAtom({"In", {"akita_black_bowl_1", "wooden_cabinet_1/top_region"}}, l.scene->index());
     EXPECT_TRUE(in->Holds(l.scene->model()->raw(), ep.env().data()));
   }
   {

@@ -70,7 +70,8 @@ TEST(InitStateTest, StoredStatesFollowTheSpecSpreads) {
     // window 0.06 +- 0.015, plus what settling moves.
     plate_dx = std::max(plate_dx, std::fabs(s.qpos[plate] - 0.06));
     for (int j = 0; j < 7; ++j) {
-      joint_dev = std::max(joint_dev, std::fabs(s.qpos[robot.arm_qpos_adr[j]] - kRobotStartJoints[j]));
+      joint_dev =
+          std::max(joint_dev, std::fabs(s.qpos[robot.arm_qpos_adr[j]] - kRobotStartJoints[j]));
     }
     // Cabinet: region x 0.02..0.04, yaw 2.6614..2.7242.
     const FixturePose& f = s.fixtures[0];

@@ -116,7 +116,7 @@ TEST_F(PredicatesTest, OnObjectNeedsContactHeightOrderAndCentring) {
   Place("bowl_1", 0.01, 0.01, 0.919);  // 1 mm into the plate top (0.92)
   EXPECT_TRUE(Eval("On", {"bowl_1", "plate_1"}));
   EXPECT_FALSE(Eval("On", {"plate_1", "bowl_1"}));  // support must not be above the item
-  Place("bowl_1", 0.035, 0, 0.919);                  // touching but 3.5 cm off-centre
+  Place("bowl_1", 0.035, 0, 0.919);                 // touching but 3.5 cm off-centre
   EXPECT_FALSE(Eval("On", {"bowl_1", "plate_1"}));
   Place("bowl_1", 0.029, 0, 0.919);
   EXPECT_TRUE(Eval("On", {"bowl_1", "plate_1"}));

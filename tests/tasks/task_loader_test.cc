@@ -145,8 +145,9 @@ TEST(TaskLoaderTest, RejectsInconsistentTasks) {
              "is a movable object: list it under objects");
   EXPECT_HAS(ErrorWith("[Open, wooden_cabinet_1/top_region]", "[Open, plate_1]"),
              "'plate_1' is not an articulated fixture");
-  EXPECT_HAS(ErrorWith("[Open, wooden_cabinet_1/top_region]", "[Close, wooden_cabinet_1/top_region]"),
-             "initial states can only sample Open or TurnOn");
+  EXPECT_HAS(
+      ErrorWith("[Open, wooden_cabinet_1/top_region]", "[Close, wooden_cabinet_1/top_region]"),
+      "initial states can only sample Open or TurnOn");
   EXPECT_HAS(ErrorWith("[On, akita_black_bowl_1, plate_1]", "[In, akita_black_bowl_1, plate_1]"),
              "must be a region");
   EXPECT_HAS(ErrorWith("on: main_table/box_region", "on: akita_black_bowl_1"), "placement cycle");
