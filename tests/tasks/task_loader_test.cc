@@ -2,6 +2,7 @@
 // and value in the message.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <string>
@@ -58,8 +59,12 @@ goal:
   - [On, plate_1, main_table/stove_front_region]
 )";
 
+// Each test writes into its own folder: ctest runs the tests of this file in parallel.
 std::string WriteTask(const std::string& text, const std::string& name = "03_test.yaml") {
-  const std::string path = ::testing::TempDir() + name;
+  const std::string dir = ::testing::TempDir() + "task_loader_test_" +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/" + name;
   std::ofstream(path) << text;
   return path;
 }
@@ -140,8 +145,9 @@ TEST(TaskLoaderTest, RejectsInconsistentTasks) {
              "is a movable object: list it under objects");
   EXPECT_HAS(ErrorWith("[Open, wooden_cabinet_1/top_region]", "[Open, plate_1]"),
              "'plate_1' is not an articulated fixture");
-  EXPECT_HAS(ErrorWith("[Open, wooden_cabinet_1/top_region]", "[Close, wooden_cabinet_1/top_region]"),
-             "initial states can only sample Open or TurnOn");
+  EXPECT_HAS(
+      ErrorWith("[Open, wooden_cabinet_1/top_region]", "[Close, wooden_cabinet_1/top_region]"),
+      "initial states can only sample Open or TurnOn");
   EXPECT_HAS(ErrorWith("[On, akita_black_bowl_1, plate_1]", "[In, akita_black_bowl_1, plate_1]"),
              "must be a region");
   EXPECT_HAS(ErrorWith("on: main_table/box_region", "on: akita_black_bowl_1"), "placement cycle");
