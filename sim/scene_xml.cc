@@ -181,7 +181,9 @@ std::string ComposeSceneXml(const SceneXmlOptions& options,
   os << "<mujoco model=\"foresight_" << ArenaName(options.arena) << "\">\n"
      << "  <compiler autolimits=\"true\" angle=\"radian\"/>\n"
      << "  <option timestep=\"0.002\" integrator=\"" << options.integrator << "\"/>\n"
-     << "  <size njmax=\"2000\" nconmax=\"500\" nstack=\"1000000\"/>\n"
+     // njmax sizes an njmax^2 buffer per mjData in MuJoCo 2.2: 2000 made every scene compile
+     // and Env cost ~0.85 s and 32 MB; 1000 rows hold ~250 pyramidal contacts.
+     << "  <size njmax=\"1000\" nconmax=\"300\" nstack=\"1000000\"/>\n"
      << "  <visual>\n"
      << "    <global offwidth=\"" << options.offscreen_width << "\" offheight=\""
      << options.offscreen_height << "\"/>\n"
