@@ -1,6 +1,7 @@
 // `foresight model ...`: inspect and time the pi0.5 model.
 //   model info --config X         parameter counts per component (from the config; no allocation)
 //   model forward --config X      times EncodePrefix + Denoise (+ PredictFuture) on random weights
+//                 [--device cpu|cuda] [--dtype fp32|bf16]
 //   model dump-parity --config X  writes weights/inputs/outputs for policy/parity/parity.py
 #include <algorithm>
 #include <chrono>
@@ -34,6 +35,8 @@ struct ModelOptions {
   std::uint64_t seed = 0;
   bool future = false;
   bool rtc = false;
+  std::string device = "cpu";
+  std::string dtype = "fp32";
   std::string out = "out/parity/parity_dump.safetensors";
   std::string parity_config = "configs/model/parity.yaml";
 };
@@ -78,7 +81,9 @@ void RunForward(const ModelOptions& o) {
   FS_CHECK(o.threads >= 1 && o.repeats >= 1 && o.warmup >= 0,
            "model forward: --threads and --repeats must be >= 1, --warmup >= 0");
   torch::set_num_threads(o.threads);
-  auto policy = pi05::MakeRandomPi05Policy(cfg, o.seed);
+  const pi05::DeviceOptions dev = pi05::ParseDeviceOptions(o.device, o.dtype, "model forward");
+  const bool cuda = dev.device.is_cuda();
+  auto policy = pi05::MakeRandomPi05Policy(cfg, o.seed, dev);
   FS_CHECK(!o.future || policy->capabilities().future_correction,
            "model forward --future: config has correction.enabled = false");
   Observation obs;
@@ -92,19 +97,27 @@ void RunForward(const ModelOptions& o) {
   InpaintGuidance guidance;
   guidance.target.assign(cfg.chunk_len, NoOpAction());
   guidance.weights = pi05::RtcPrefixWeights(3, 3, cfg.chunk_len, pi05::RtcSchedule::kExp);
+  // CUDA work is asynchronous: synchronise at every region boundary so the wall-clock split is
+  // real. Policy calls already block on their CPU copies, but the prefix one does not.
+  auto sync = [cuda, &dev] {
+    if (cuda) torch::cuda::synchronize(dev.device.index());
+  };
   using Clock = std::chrono::steady_clock;
   auto ms = [](Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
   };
   std::vector<double> t_prefix, t_denoise, t_future, t_total, cpu_prefix, cpu_denoise, cpu_total;
   for (int i = 0; i < o.warmup + o.repeats; ++i) {
+    sync();
     const double c0 = ProcessCpuMs();
     const auto t0 = Clock::now();
     auto prefix = policy->EncodePrefix(obs, prompt);
+    sync();
     const auto t1 = Clock::now();
     const double c1 = ProcessCpuMs();
     FuturePrediction fut;
     if (o.future) fut = policy->PredictFuture(*prefix, obs.proprio, ActionChunk(3, NoOpAction()));
+    sync();
     const auto t2 = Clock::now();
     const double c2 = ProcessCpuMs();
     DenoiseRequest req;
@@ -113,6 +126,7 @@ void RunForward(const ModelOptions& o) {
     req.future = o.future ? fut.tokens.get() : nullptr;
     req.guidance = o.rtc ? &guidance : nullptr;
     ActionChunk chunk = policy->Denoise(*prefix, req);
+    sync();
     const auto t3 = Clock::now();
     const double c3 = ProcessCpuMs();
     FS_CHECK(static_cast<int>(chunk.size()) == cfg.chunk_len, "bad chunk length");
@@ -125,9 +139,12 @@ void RunForward(const ModelOptions& o) {
     cpu_denoise.push_back(c3 - c2);
     cpu_total.push_back(c3 - c0);
   }
-  std::printf("model %s: %d thread(s), %d repeats after %d warm-up, %d denoise steps%s%s\n",
-              cfg.name.c_str(), o.threads, o.repeats, o.warmup, cfg.num_denoise_steps,
-              o.future ? ", with future tokens" : "", o.rtc ? ", RTC-guided" : "");
+  std::printf("model %s on %s (%s): %d thread(s), %d repeats after %d warm-up, "
+              "%d denoise steps%s%s\n",
+              cfg.name.c_str(), dev.device.str().c_str(),
+              dev.dtype == torch::kBFloat16 ? "bf16" : "fp32", o.threads, o.repeats, o.warmup,
+              cfg.num_denoise_steps, o.future ? ", with future tokens" : "",
+              o.rtc ? ", RTC-guided" : "");
   auto line = [](const char* n, const std::vector<double>& v) {
     std::printf("  %-26s median %8.2f ms   min %8.2f ms\n", n, Median(v),
                 *std::min_element(v.begin(), v.end()));
@@ -136,6 +153,7 @@ void RunForward(const ModelOptions& o) {
   if (o.future) line("PredictFuture", t_future);
   line("Denoise (expert x steps)", t_denoise);
   line("total inference", t_total);
+  if (cuda) return;  // CPU time only measures the host thread's waiting there
   std::printf("  process CPU time (= idle-core wall time with 1 thread):\n");
   line("EncodePrefix CPU", cpu_prefix);
   line("Denoise CPU", cpu_denoise);
@@ -160,6 +178,9 @@ void AddModelCommand(CLI::App& root) {
   fwd->add_option("--seed", opts->seed, "Weight seed")->capture_default_str();
   fwd->add_flag("--future", opts->future, "Also run the correction module; denoise with its tokens");
   fwd->add_flag("--rtc", opts->rtc, "RTC-guided denoising (one VJP per step)");
+  fwd->add_option("--device", opts->device, "cpu, cuda or cuda:N")->capture_default_str();
+  fwd->add_option("--dtype", opts->dtype, "fp32 (float32) or bf16 (bfloat16)")
+      ->capture_default_str();
   fwd->callback([opts] { RunForward(*opts); });
   CLI::App* dump = cmd->add_subcommand("dump-parity", "Write the parity-check file for parity.py");
   dump->add_option("--config", opts->parity_config, "Model config YAML")->capture_default_str();

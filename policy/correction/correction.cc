@@ -93,7 +93,8 @@ torch::Tensor ActionPrefixEncoderImpl::forward(const torch::Tensor& actions,
   h = block->forward(h, m) * mf;
   const int64_t b = actions.size(0), l = actions.size(1);
   // Last valid index (0 with a zero weight when nothing is valid).
-  torch::Tensor idx = (m.to(torch::kLong) * torch::arange(1, l + 1, torch::kLong)).amax(1);  // [B]
+  torch::Tensor steps = torch::arange(1, l + 1, m.options().dtype(torch::kLong));
+  torch::Tensor idx = (m.to(torch::kLong) * steps).amax(1);  // [B]
   torch::Tensor any = (idx > 0).to(dtype).unsqueeze(-1);
   torch::Tensor gather = (idx - 1).clamp_min(0).view({b, 1, 1}).expand({b, 1, h.size(2)});
   torch::Tensor last = h.gather(1, gather).squeeze(1) * any;

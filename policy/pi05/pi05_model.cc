@@ -70,7 +70,7 @@ std::pair<torch::Tensor, torch::Tensor> Pi05ModelImpl::EmbedPrefix(const PrefixI
 
 PrefixCache Pi05ModelImpl::EncodePrefix(const PrefixInputs& in) {
   auto [embeds, valid] = EmbedPrefix(in);
-  torch::Tensor ar = torch::zeros(valid.sizes(), torch::kLong);
+  torch::Tensor ar = torch::zeros(valid.sizes(), valid.options().dtype(torch::kLong));
   torch::Tensor mask = MakeAttnMask(valid, ar);
   StreamInput s{&vlm(), embeds, PositionsFromValid(valid), torch::Tensor()};
   JointOutput out = JointForward({s}, mask, nullptr, /*store_kv=*/true);
@@ -100,14 +100,15 @@ Pi05ModelImpl::Suffix Pi05ModelImpl::EmbedSuffix(const torch::Tensor& x_t, const
   const int64_t b = x_t.size(0);
   Suffix s;
   torch::Tensor act = action_in_proj->forward(x_t.to(action_in_proj->weight.scalar_type()));
-  torch::Tensor act_ar = torch::zeros({b, cfg_.chunk_len}, torch::kLong);
+  const auto long_opts = torch::TensorOptions().dtype(torch::kLong).device(x_t.device());
+  torch::Tensor act_ar = torch::zeros({b, cfg_.chunk_len}, long_opts);
   act_ar.select(1, 0).fill_(1);
   if (cond.future.defined()) {
     FS_CHECK(cond.future.dim() == 3 && cond.future.size(0) == b &&
                  cond.future.size(2) == cfg_.expert.width,
              "future tokens must be [B, F, ", cfg_.expert.width, "], got ", cond.future.sizes());
     s.num_future = cond.future.size(1);
-    torch::Tensor fut_ar = torch::zeros({b, s.num_future}, torch::kLong);
+    torch::Tensor fut_ar = torch::zeros({b, s.num_future}, long_opts);
     // kConsistent: the future tokens open their own block, so the prefix never sees them.
     // kJetsonPi: they share the prefix block; only a joint forward lets the prefix see them.
     if (cfg_.future_mask == FutureMaskMode::kConsistent || !joint) fut_ar.select(1, 0).fill_(1);
@@ -136,7 +137,7 @@ torch::Tensor Pi05ModelImpl::Velocity(const PrefixCache& prefix, const torch::Te
   const int64_t b = x_t.size(0), ts = s.embeds.size(1), tp = prefix.valid.size(1);
   // Suffix rows of the joint mask: every valid prefix key (cum 0 <= any suffix cum), then the
   // suffix block structure (the prefix adds 0 to the cumulative flags).
-  torch::Tensor suffix_valid = torch::ones({b, ts}, torch::kBool);
+  torch::Tensor suffix_valid = torch::ones({b, ts}, prefix.valid.options().dtype(torch::kBool));
   torch::Tensor mask = torch::cat({prefix.valid.unsqueeze(1).expand({b, ts, tp}),
                                    MakeAttnMask(suffix_valid, s.ar)},
                                   2);
@@ -152,8 +153,12 @@ torch::Tensor Pi05ModelImpl::JointVelocity(const PrefixInputs& in, const torch::
   auto [prefix_embeds, prefix_valid] = EmbedPrefix(in);
   Suffix s = EmbedSuffix(x_t, t, cond, /*joint=*/true);
   const int64_t b = x_t.size(0), ts = s.embeds.size(1), tp = prefix_valid.size(1);
-  torch::Tensor valid = torch::cat({prefix_valid, torch::ones({b, ts}, torch::kBool)}, 1);
-  torch::Tensor ar = torch::cat({torch::zeros({b, tp}, torch::kLong), s.ar}, 1);
+  const auto dev = prefix_valid.device();
+  torch::Tensor valid = torch::cat(
+      {prefix_valid, torch::ones({b, ts}, torch::TensorOptions().dtype(torch::kBool).device(dev))},
+      1);
+  torch::Tensor ar = torch::cat(
+      {torch::zeros({b, tp}, torch::TensorOptions().dtype(torch::kLong).device(dev)), s.ar}, 1);
   torch::Tensor mask = MakeAttnMask(valid, ar);
   torch::Tensor pos = PositionsFromValid(valid);
   StreamInput ps{&vlm(), prefix_embeds, pos.narrow(1, 0, tp), torch::Tensor()};
@@ -180,7 +185,9 @@ torch::Tensor Pi05ModelImpl::SampleActions(const PrefixCache& prefix, const torc
     use = &copy;
   }
   VelocityFn fn = [&](const torch::Tensor& x, double t) {
-    return Velocity(*use, x, torch::full({b}, t, torch::TensorOptions().dtype(torch::kDouble)), cond);
+    return Velocity(*use, x,
+                    torch::full({b}, t, torch::TensorOptions().dtype(torch::kDouble).device(x.device())),
+                    cond);
   };
   return EulerSample(fn, noise, steps, guidance);
 }

@@ -18,14 +18,55 @@ torch::Tensor FromDoubles(const std::vector<double>& v) {
 
 }  // namespace
 
+DeviceOptions ParseDeviceOptions(const std::string& device, const std::string& dtype,
+                                 const std::string& where) {
+  DeviceOptions out;
+  if (device == "cpu") {
+    out.device = torch::kCPU;
+  } else if (device == "cuda" || device.rfind("cuda:", 0) == 0) {
+    FS_CHECK(torch::cuda::is_available(), where, ": device '", device,
+             "' asked for, but CUDA is not available in this build/machine");
+    int index = 0;
+    if (device.size() > 5) {
+      const std::string n = device.substr(5);
+      FS_CHECK(!n.empty() && n.find_first_not_of("0123456789") == std::string::npos, where,
+               ": bad device '", device, "' (expected cpu, cuda or cuda:N)");
+      index = std::stoi(n);
+    }
+    FS_CHECK(index < static_cast<int>(torch::cuda::device_count()), where, ": device '", device,
+             "' but only ", torch::cuda::device_count(), " CUDA device(s)");
+    out.device = torch::Device(torch::kCUDA, static_cast<c10::DeviceIndex>(index));
+  } else {
+    throw Error(StrCat(where, ": bad device '", device, "' (expected cpu, cuda or cuda:N)"));
+  }
+  if (dtype == "float32" || dtype == "fp32") {
+    out.dtype = torch::kFloat;
+  } else if (dtype == "bfloat16" || dtype == "bf16") {
+    out.dtype = torch::kBFloat16;
+  } else {
+    throw Error(
+        StrCat(where, ": bad dtype '", dtype, "' (expected float32|fp32 or bfloat16|bf16)"));
+  }
+  return out;
+}
+
 Pi05Policy::Pi05Policy(Pi05Model model, correction::FutureCorrection correction,
-                       InputProcessing processing)
+                       InputProcessing processing, const DeviceOptions& dev)
     : model_(std::move(model)), correction_(std::move(correction)),
-      processing_(std::move(processing)) {
+      processing_(std::move(processing)), dev_(dev) {
   FS_CHECK(processing_.image && processing_.tokenizer && processing_.normalizer,
            "Pi05Policy: input processing is incomplete");
+  FS_CHECK(dev_.dtype == torch::kFloat || dev_.dtype == torch::kBFloat16 ||
+               dev_.dtype == torch::kDouble,
+           "Pi05Policy: dtype must be float32, bfloat16 or float64");
+  FS_CHECK(!dev_.device.is_cuda() || torch::cuda::is_available(),
+           "Pi05Policy: CUDA device asked for, but CUDA is not available");
+  model_->to(dev_.device, dev_.dtype);
   model_->eval();
-  if (correction_) correction_->eval();
+  if (correction_) {
+    correction_->to(dev_.device, dev_.dtype);
+    correction_->eval();
+  }
 }
 
 PolicyCapabilities Pi05Policy::capabilities() const {
@@ -59,7 +100,9 @@ PrefixInputs Pi05Policy::MakePrefixInputs(const Observation& obs, const std::str
            "tokenizer produced ids outside [0, ", cfg.vocab_size, ")");
   torch::Tensor tmask = torch::zeros({1, cfg.max_token_len}, torch::kBool);
   for (int i = 0; i < cfg.max_token_len; ++i) tmask[0][i] = static_cast<bool>(tok.mask[i]);
-  return {images, masks, ids, tmask};
+  // Images stay fp32 here; the vision tower casts them to its weight dtype.
+  return {images.to(dev_.device), masks.to(dev_.device), ids.to(dev_.device),
+          tmask.to(dev_.device)};
 }
 
 std::unique_ptr<PrefixState> Pi05Policy::EncodePrefix(const Observation& obs,
@@ -84,9 +127,13 @@ ActionChunk Pi05Policy::Denoise(const PrefixState& prefix, const DenoiseRequest&
   if (request.state != nullptr) {
     FS_CHECK(cfg.state_conditioning, "Denoise: state given but the model is not state-conditioned");
     cond.state = FromDoubles(processing_.normalizer->StateToModel(*request.state, cfg.proprio_dim))
-                     .unsqueeze(0);
+                     .unsqueeze(0)
+                     .to(dev_.device);
   }
-  torch::Tensor noise = SeededNormal(request.noise_seed, {1, cfg.chunk_len, cfg.action_dim});
+  // Drawn on the CPU from core/rng.h (fp32), so every device and dtype sees the same noise; the
+  // Euler state stays fp32 (the expert casts x_t to its dtype).
+  torch::Tensor noise =
+      SeededNormal(request.noise_seed, {1, cfg.chunk_len, cfg.action_dim}).to(dev_.device);
   torch::Tensor actions;
   if (request.guidance != nullptr) {
     const InpaintGuidance& g = *request.guidance;
@@ -102,13 +149,15 @@ ActionChunk Pi05Policy::Denoise(const PrefixState& prefix, const DenoiseRequest&
       // Only the real action dims are guided; the padded dims carry no meaning.
       rg.weights[0][i].narrow(0, 0, kActionDim).fill_(g.weights[i]);
     }
+    rg.target = rg.target.to(dev_.device);
+    rg.weights = rg.weights.to(dev_.device);
     torch::NoGradGuard no_grad;  // RtcGuidedVelocity re-enables grad for its VJP
     actions = model_->SampleActions(cache, noise, request.num_steps, cond, &rg);
   } else {
     torch::InferenceMode guard;
     actions = model_->SampleActions(cache, noise, request.num_steps, cond, nullptr);
   }
-  torch::Tensor a = actions[0].to(torch::kDouble).contiguous();
+  torch::Tensor a = actions[0].to(torch::kCPU, torch::kDouble).contiguous();
   ActionChunk out(cfg.chunk_len);
   for (int i = 0; i < cfg.chunk_len; ++i) {
     out[i] = processing_.normalizer->ActionFromModel(a[i].data_ptr<double>());
@@ -134,7 +183,9 @@ FuturePrediction Pi05Policy::PredictFuture(const PrefixState& prefix, const Prop
       FromDoubles(processing_.normalizer->StateToModel(proprio, cfg.proprio_dim)).unsqueeze(0);
   torch::Tensor delta = torch::full({1}, static_cast<double>(committed.size()), torch::kDouble);
   torch::InferenceMode guard;
-  correction::FutureOutput out = correction_->forward(cache.hidden, state, actions, mask, delta);
+  correction::FutureOutput out =
+      correction_->forward(cache.hidden, state.to(dev_.device), actions.to(dev_.device),
+                           mask.to(dev_.device), delta.to(dev_.device));
   FuturePrediction pred;
   auto tokens = std::make_unique<Pi05FutureTokens>();
   tokens->mu = out.mu;
@@ -143,7 +194,8 @@ FuturePrediction Pi05Policy::PredictFuture(const PrefixState& prefix, const Prop
   return pred;
 }
 
-std::unique_ptr<Pi05Policy> MakeRandomPi05Policy(const Pi05Config& cfg, std::uint64_t seed) {
+std::unique_ptr<Pi05Policy> MakeRandomPi05Policy(const Pi05Config& cfg, std::uint64_t seed,
+                                                 const DeviceOptions& dev) {
   Pi05Model model(cfg);
   model->InitParameters({seed, true});
   correction::FutureCorrection corr{nullptr};
@@ -153,7 +205,7 @@ std::unique_ptr<Pi05Policy> MakeRandomPi05Policy(const Pi05Config& cfg, std::uin
     corr->InitParameters(SeedFor({seed, 1}), cfg.init_std, true);
   }
   return std::make_unique<Pi05Policy>(std::move(model), std::move(corr),
-                                      SimpleInputProcessing(cfg.vocab_size));
+                                      SimpleInputProcessing(cfg.vocab_size), dev);
 }
 
 }  // namespace foresight::pi05

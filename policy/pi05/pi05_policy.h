@@ -4,6 +4,11 @@
 // camera) are zero images with mask false, as openpi's LIBERO inputs. An empty ImageU8 also masks
 // its slot. Inference runs under torch::InferenceMode (thread-local, set inside each call);
 // RTC-guided denoising runs in grad mode for its per-step VJP.
+//
+// Device and dtype (DeviceOptions): parameters are moved with Module::to(device, dtype); every
+// input tensor is built on the CPU (noise from core/rng.h, so CPU and CUDA see the same noise)
+// and copied to the device; RMSNorm, softmax and the action projection compute in fp32 under
+// bf16; actions come back to the CPU as double.
 #ifndef FORESIGHT_POLICY_PI05_PI05_POLICY_H_
 #define FORESIGHT_POLICY_PI05_PI05_POLICY_H_
 
@@ -17,6 +22,17 @@
 
 namespace foresight::pi05 {
 
+// Where and in which floating-point type the policy runs.
+struct DeviceOptions {
+  torch::Device device = torch::kCPU;      // cpu or cuda[:N]
+  torch::ScalarType dtype = torch::kFloat;  // kFloat or kBFloat16 (kDouble for tests)
+};
+
+// Parses "cpu" | "cuda" | "cuda:N" and "float32"/"fp32" | "bfloat16"/"bf16"; throws
+// foresight::Error naming `where` and the bad value, or when CUDA is asked for but unavailable.
+DeviceOptions ParseDeviceOptions(const std::string& device, const std::string& dtype,
+                                 const std::string& where);
+
 class Pi05PrefixState : public PrefixState {
  public:
   PrefixCache cache;
@@ -29,8 +45,10 @@ class Pi05FutureTokens : public FutureTokens {
 
 class Pi05Policy : public Policy {
  public:
-  // correction may be null (no future correction). Models are put in eval mode.
-  Pi05Policy(Pi05Model model, correction::FutureCorrection correction, InputProcessing processing);
+  // correction may be null (no future correction). Models are put in eval mode and moved to
+  // dev.device / dev.dtype (load weights before constructing the policy).
+  Pi05Policy(Pi05Model model, correction::FutureCorrection correction, InputProcessing processing,
+             const DeviceOptions& dev = {});
 
   PolicyCapabilities capabilities() const override;
   std::unique_ptr<PrefixState> EncodePrefix(const Observation& obs,
@@ -43,16 +61,20 @@ class Pi05Policy : public Policy {
   PrefixInputs MakePrefixInputs(const Observation& obs, const std::string& prompt) const;
 
   Pi05Model& model() { return model_; }
+  const DeviceOptions& device_options() const { return dev_; }
 
  private:
   Pi05Model model_;
   correction::FutureCorrection correction_;
   InputProcessing processing_;
+  DeviceOptions dev_;
 };
 
 // Builds a policy from a model config with deterministically initialised (untrained) weights and
-// the simple built-in input processing.
-std::unique_ptr<Pi05Policy> MakeRandomPi05Policy(const Pi05Config& cfg, std::uint64_t seed);
+// the simple built-in input processing. Weights are initialised on the CPU in fp32 (identical for
+// every device and dtype), then moved.
+std::unique_ptr<Pi05Policy> MakeRandomPi05Policy(const Pi05Config& cfg, std::uint64_t seed,
+                                                 const DeviceOptions& dev = {});
 
 }  // namespace foresight::pi05
 
