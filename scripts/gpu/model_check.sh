@@ -2,7 +2,8 @@
 # GPU machine (device tool), from the repository root with .gpu-debs carried:
 #   builds foresight + the model tests against pip torch, runs the CUDA device tests, the
 #   HF-transformers parity check on CUDA, and times the full and small pi0.5 on CUDA in bf16.
-# Writes into $OUT: log.txt (everything), gpu_model.md (timings), parity.md, tests.txt.
+# Writes into $OUT: log.txt (everything), gpu_model.md (timings + summary), parity.md,
+# tests.txt (gtest output).
 # Never stops at the first failure; prints a summary table at the end. Budget: < 8 minutes.
 set -u
 OUT="${OUT:-out/gpu}"
@@ -59,7 +60,12 @@ echo "foresight binary: ${FS:-none}"
 # --- tests ------------------------------------------------------------------------------------
 TEST_BIN="$(find build-gpu -type f -name policy_device_test -perm -u+x | head -1)"
 if [ -n "$TEST_BIN" ]; then
-  step test:device 120 "$TEST_BIN" --gtest_color=no
+  step test:device 120 "$TEST_BIN" --gtest_color=no >"$OUT/tests.txt" 2>&1
+  cat "$OUT/tests.txt"
+  # A torch build whose CUDA library was not linked in would silently skip every CUDA case.
+  if grep -q "CUDA not available" "$OUT/tests.txt"; then
+    SUMMARY+=("| test:device CUDA cases       | SKIPPED(!)   |     -s |")
+  fi
 else
   SUMMARY+=("| test:device                  | NOT BUILT    |     -s |")
 fi
@@ -124,7 +130,9 @@ fi
 # Last, as it matters least: the CPU model tests against torch 2.x (SDPA path on the CPU).
 MODEL_TEST_BIN="$(find build-gpu -type f -name policy_model_test -perm -u+x | head -1)"
 if [ -n "$MODEL_TEST_BIN" ]; then
-  step test:model_cpu 150 "$MODEL_TEST_BIN" --gtest_color=no --gtest_brief=1
+  step test:model_cpu 150 "$MODEL_TEST_BIN" --gtest_color=no --gtest_brief=1 >"$OUT/tmp_model.txt" 2>&1
+  cat "$OUT/tmp_model.txt" | tee -a "$OUT/tests.txt"
+  rm -f "$OUT/tmp_model.txt"
 else
   SUMMARY+=("| test:model_cpu               | NOT BUILT    |     -s |")
 fi
@@ -140,4 +148,5 @@ fi
 } | tee -a "$MD"
 grep -E "rel\. error|^Result|PASS|FAIL" "$OUT/parity.md" 2>/dev/null | tail -4
 grep -E "vs cpu|\[  (PASSED|FAILED|SKIPPED) " "$LOG" | head -20
+sleep 1  # let tee flush log.txt
 exit 0
