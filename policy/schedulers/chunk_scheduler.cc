@@ -89,6 +89,7 @@ void ChunkScheduler::Issue(std::int64_t step, ObservationSource& obs) {
     committed.push_back(a != nullptr ? *a : HoldAction(prev));
     prev = &committed.back();
   }
+  if (commit_hook_) commit_hook_(step, committed);
   PlacedChunk chunk = Compute(step, plan, committed, obs);
   FS_CHECK(static_cast<int>(chunk.actions.size()) == chunk_len(), name(), ": policy returned ",
            chunk.actions.size(), " actions, expected chunk_len ", chunk_len());

@@ -18,7 +18,9 @@
 #define FORESIGHT_POLICY_SCHEDULERS_SCHEDULER_H_
 
 #include <cstdint>
+#include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/types.h"
@@ -96,6 +98,16 @@ class Scheduler {
   virtual const SchedulerStats& stats() const = 0;
   // The registry name ("sync", "rtc", ...).
   virtual std::string name() const = 0;
+
+  // Called when a request is issued at `step`, BEFORE the policy runs, with the committed band
+  // (the actions the robot executes at step .. step + latency - 1, never changed afterwards).
+  // A real-time executor (bench/runner) uses it to keep the robot moving while the policy
+  // computes; the virtual-clock harness leaves it unset.
+  using CommitHook = std::function<void(std::int64_t step, const ActionChunk& committed)>;
+  void set_commit_hook(CommitHook hook) { commit_hook_ = std::move(hook); }
+
+ protected:
+  CommitHook commit_hook_;
 };
 
 // The action sent when no chunk action is available (the robot pauses): zero arm motion, the

@@ -1,0 +1,102 @@
+// `foresight eval`: closed-loop evaluation sweeps (bench/sweep), their merge, and the
+// real-time executor comparison. With no flags: the default sweep + report (the main job).
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/command.h"
+#include "bench/report/default_job.h"
+#include "bench/report/report.h"
+#include "bench/sweep/realtime_compare.h"
+#include "bench/sweep/sweep_run.h"
+#include "core/error.h"
+#include "core/paths.h"
+
+namespace foresight::app {
+namespace {
+
+struct EvalArgs {
+  std::string config;
+  std::vector<std::string> sets;
+  int jobs = 2;
+  std::string shard = "0/1";
+  std::string out;
+  bool no_report = false;
+  bool realtime = false;
+  double realtime_hz = 0;  // 0 = the config's control_hz
+  std::string merge_dir;
+};
+
+void RunEval(const EvalArgs& a) {
+  if (a.config.empty() && a.sets.empty() && a.out.empty() && a.shard == "0/1" && !a.realtime) {
+    const int rc = RunDefaultEvaluation();
+    FS_CHECK(rc == 0, "default evaluation failed");
+    return;
+  }
+  const std::string path = RepoPath(a.config.empty() ? "configs/sweeps/default.yaml" : a.config);
+  const SweepConfig config = LoadSweepConfig(path, a.sets);
+  if (a.realtime) {
+    RealtimeCompareOptions o;
+    o.out_dir = a.out;
+    o.realtime.control_hz = a.realtime_hz > 0 ? a.realtime_hz : config.control_hz;
+    const RealtimeCompareSummary s = RunRealtimeComparison(config, o);
+    std::printf("%s\n%lld / %lld records identical; wrote %s\n", s.table.c_str(), s.identical,
+                s.episodes, s.markdown_path.c_str());
+    return;
+  }
+  SweepOptions o;
+  o.out_dir = a.out;
+  o.jobs = a.jobs;
+  o.shard = ParseShard(a.shard);
+  const SweepSummary s = RunSweep(config, o);
+  std::printf("%lld episodes run, %lld already done, of %lld in this shard; %.1f s, %.0f "
+              "episodes/hour -> %s\n",
+              s.ran, s.already_done, s.total_points, s.wall_s, s.episodes_per_hour,
+              s.log_path.c_str());
+  if (o.shard.count > 1) {
+    std::printf("shard %d/%d %s; when all shards are done: foresight eval merge %s\n",
+                o.shard.index, o.shard.count, s.complete ? "complete" : "INCOMPLETE",
+                s.out_dir.c_str());
+    return;
+  }
+  if (!a.no_report) {
+    const ReportOutputs r = WriteReport(s.out_dir);
+    std::printf("\n%s\nreport: %s\n", r.table_markdown.c_str(), r.markdown.c_str());
+    for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  }
+}
+
+void AddEvalCommand(CLI::App& root) {
+  auto a = std::make_shared<EvalArgs>();
+  CLI::App* cmd = root.add_subcommand(
+      "eval", "Closed-loop evaluation sweep (default: configs/sweeps/default.yaml + report)");
+  cmd->add_option("--config", a->config, "sweep config (configs/sweeps/*.yaml)");
+  cmd->add_option("--set", a->sets, "override a config key: key=value (YAML value), repeatable");
+  cmd->add_option("--jobs,-j", a->jobs, "worker threads")->capture_default_str();
+  cmd->add_option("--shard", a->shard, "run shard i of N (i/N)")->capture_default_str();
+  cmd->add_option("--out", a->out, "run directory (default results/<name>)");
+  cmd->add_flag("--no-report", a->no_report, "skip the report after the sweep");
+  cmd->add_flag("--realtime", a->realtime,
+                "real-time executor vs virtual clock on the config's points");
+  cmd->add_option("--realtime-hz", a->realtime_hz, "wall-clock tick rate (default control_hz)");
+  CLI::App* merge = cmd->add_subcommand("merge", "Merge a run's shard files into episodes.jsonl");
+  merge->add_option("run_dir", a->merge_dir, "run directory")->required();
+  merge->callback([a] {
+    const MergeSummary m = MergeRun(a->merge_dir);
+    std::printf("merged %lld records into %s", m.records, m.path.c_str());
+    if (m.expected > 0) std::printf(" (%lld expected, %lld missing)", m.expected, m.missing);
+    std::printf("\n");
+  });
+  cmd->callback([a, cmd, merge] {
+    if (merge->parsed()) return;
+    (void)cmd;
+    RunEval(*a);
+  });
+}
+
+}  // namespace
+
+FORESIGHT_REGISTER_COMMAND(AddEvalCommand);
+
+}  // namespace foresight::app

@@ -1,0 +1,33 @@
+// `foresight report RUN_DIR`: Table 1 (Markdown + CSV, Wilson intervals), per-task tables,
+// metrics and PNG plots of a run directory (bench/report).
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "app/command.h"
+#include "bench/report/report.h"
+
+namespace foresight::app {
+namespace {
+
+void AddReportCommand(CLI::App& root) {
+  auto dir = std::make_shared<std::string>();
+  auto no_plots = std::make_shared<bool>(false);
+  CLI::App* cmd = root.add_subcommand("report", "Tables and plots of an evaluation run");
+  cmd->add_option("run_dir", *dir, "run directory (results/<name>)")->required();
+  cmd->add_flag("--no-plots", *no_plots, "tables only (no gnuplot)");
+  cmd->callback([dir, no_plots] {
+    ReportOptions o;
+    o.plots = !*no_plots;
+    const ReportOutputs r = WriteReport(*dir, o);
+    std::printf("%s\n", r.table_markdown.c_str());
+    for (const auto& f : r.files) std::printf("wrote %s\n", f.c_str());
+    for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  });
+}
+
+}  // namespace
+
+FORESIGHT_REGISTER_COMMAND(AddReportCommand);
+
+}  // namespace foresight::app

@@ -1,0 +1,126 @@
+#include "bench/runner/episode_runner.h"
+
+#include <chrono>
+
+#include "bench/runner/init_store.h"
+#include "core/error.h"
+#include "policy/schedulers/lazy_observation.h"
+#include "policy/schedulers/registry.h"
+#include "sim/tasks/task_registry.h"
+#include "sim/tasks/task_scene.h"
+
+namespace foresight {
+
+YAML::Node SchedulerConfigFor(const EpisodeSpec& spec) {
+  YAML::Node cfg = spec.scheduler_config.IsDefined() && !spec.scheduler_config.IsNull()
+                       ? YAML::Clone(spec.scheduler_config)
+                       : YAML::Node(YAML::NodeType::Map);
+  if (spec.theta) {
+    FS_CHECK(spec.method == "foresight_sched", "theta is set for method '", spec.method,
+             "', but only foresight_sched has a confidence threshold");
+    cfg["theta"] = *spec.theta;
+  }
+  return cfg;
+}
+
+std::string FailureReason(const sim::Episode& episode) {
+  switch (episode.status()) {
+    case sim::EpisodeStatus::kSuccess: return "";
+    case sim::EpisodeStatus::kTimeout: return "timeout";
+    case sim::EpisodeStatus::kFailed: return "physics: " + episode.failure_reason();
+    case sim::EpisodeStatus::kRunning: return "not finished";
+  }
+  return "?";
+}
+
+EpisodeRunner::EpisodeRunner(PolicySpec policy, RunnerOptions options)
+    : policy_spec_(std::move(policy)),
+      policy_entry_(FindPolicy(policy_spec_.name)),
+      options_(options) {
+  FS_CHECK(options_.control_hz > 0, "control_hz must be > 0, got ", options_.control_hz);
+  FS_CHECK(options_.scene_cache_size >= 1, "scene_cache_size must be >= 1");
+  render_images_ = policy_entry_.needs_images || options_.force_render;
+  policy_ = CreatePolicy(policy_spec_);
+}
+
+EpisodeRunner::~EpisodeRunner() = default;
+
+sim::Episode& EpisodeRunner::StartFor(const sim::TaskSpec& task, int init_index) {
+  const std::string key = task.id + "#" + std::to_string(init_index);
+  for (auto it = cache_.begin(); it != cache_.end(); ++it) {
+    if (it->key == key) {
+      cache_.splice(cache_.begin(), cache_, it);
+      return *cache_.front().episode;
+    }
+  }
+  sim::InitState init = SharedInitStateStore().Get(task, init_index);
+  auto scene = sim::TaskScene::Build(task, init.fixtures);
+  ++counters_.scene_builds;
+  CachedStart entry{key, std::make_unique<sim::Episode>(scene, std::move(init), options_.episode)};
+  cache_.push_front(std::move(entry));
+  while (static_cast<int>(cache_.size()) > options_.scene_cache_size) cache_.pop_back();
+  return *cache_.front().episode;
+}
+
+Policy& EpisodeRunner::PolicyForEpisode() {
+  if (policy_used_ && !policy_entry_.reusable) policy_ = CreatePolicy(policy_spec_);
+  policy_used_ = true;
+  return *policy_;
+}
+
+std::unique_ptr<Scheduler> EpisodeRunner::MakeScheduler(const EpisodeSpec& spec,
+                                                        const std::string& prompt,
+                                                        Policy& policy) {
+  auto sched = CreateScheduler(spec.method, SchedulerConfigFor(spec), policy,
+                               StrCat("scheduler '", spec.method, "'"));
+  EpisodeContext ctx;
+  ctx.prompt = prompt;
+  ctx.seed = spec.seed;
+  ctx.latency = spec.latency;
+  sched->Reset(ctx);
+  return sched;
+}
+
+void EpisodeRunner::FillIdentity(const EpisodeSpec& spec, const sim::TaskSpec& task,
+                                 EpisodeRecord& rec) {
+  rec.suite = task.suite;
+  rec.task = task.id;
+  rec.init_index = spec.init_index;
+  rec.method = spec.method;
+  rec.latency_steps = spec.latency.latency_steps;
+  rec.expert_latency_steps = spec.latency.expert_latency_steps;
+  rec.theta = spec.theta;
+  rec.seed = spec.seed;
+}
+
+EpisodeRecord EpisodeRunner::Run(const EpisodeSpec& spec) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const sim::TaskSpec& task = sim::FindTask(spec.task_id);
+  EpisodeRecord rec;
+  FillIdentity(spec, task, rec);
+
+  sim::Episode& episode = StartFor(task, spec.init_index);
+  Policy& policy = PolicyForEpisode();
+  std::unique_ptr<Scheduler> sched = MakeScheduler(spec, task.instruction, policy);
+
+  const bool render = render_images_;
+  LazyObservation obs([&episode, render] { return episode.Observe(render); },
+                      [&episode] { return episode.Observe(false).proprio; });
+  episode.Reset();
+  std::int64_t t = 0;
+  while (!episode.done()) {
+    obs.BeginStep();
+    episode.Step(sched->Step(t, obs));
+    ++t;
+  }
+  FillFromStats(sched->stats(), options_.control_hz, rec);
+  rec.success = episode.success();
+  rec.failure_reason = FailureReason(episode);
+  rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ++counters_.episodes;
+  counters_.steps += t;
+  counters_.renders += render ? obs.renders() : 0;
+  return rec;
+}
+
+}  // namespace foresight

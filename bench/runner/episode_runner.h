@@ -1,0 +1,106 @@
+// EpisodeRunner: one closed-loop episode = Episode (sim/tasks) + Scheduler + Policy on the
+// virtual clock of policy/schedulers/latency.h, producing an EpisodeRecord (bench/records).
+//
+// The loop is the thin one of scheduler.h: per control step one LazyObservation::BeginStep and
+// one Scheduler::Step; the camera images are rendered only when the scheduler asks for the full
+// observation AND the policy reads images (PolicyEntry::needs_images); otherwise only the
+// proprio is read. A runner belongs to one thread; it keeps the compiled scenes (one per task
+// and init state, since fixture poses are baked into the model) and their Env / GL context in
+// a small cache so consecutive episodes of the same start reuse them.
+//
+// Deterministic: the same (task, init, method, scheduler config, Delta, Delta_ae, theta, seed)
+// gives an identical record except wall_time_s.
+#ifndef FORESIGHT_BENCH_RUNNER_EPISODE_RUNNER_H_
+#define FORESIGHT_BENCH_RUNNER_EPISODE_RUNNER_H_
+
+#include <cstdint>
+#include <list>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "bench/records/episode_record.h"
+#include "bench/runner/policy_factory.h"
+#include "policy/schedulers/scheduler.h"
+#include "sim/tasks/episode.h"
+#include "sim/tasks/task_spec.h"
+
+namespace foresight {
+
+// One sweep point.
+struct EpisodeSpec {
+  std::string task_id;            // sim::TaskSpec::id, e.g. "libero_goal/07_turn_on_stove"
+  int init_index = 0;             // evaluation init state
+  std::string method;             // scheduler registry name
+  YAML::Node scheduler_config;    // the method's YAML section (undefined = defaults)
+  LatencyModel latency;           // Delta, Delta_ae in control steps
+  std::optional<double> theta;    // foresight_sched's threshold (overrides the config's)
+  std::uint64_t seed = 0;         // episode seed (scheduler noise seeds derive from it)
+};
+
+struct RunnerOptions {
+  double control_hz = 20.0;         // environment control frequency (LIBERO: 20 Hz)
+  sim::EpisodeOptions episode;      // settle steps, image size, backend
+  int scene_cache_size = 2;         // compiled (task, init) scenes kept per runner
+  bool force_render = false;        // render on Full() even if the policy ignores images
+};
+
+// Counters for throughput accounting.
+struct RunnerCounters {
+  std::int64_t episodes = 0;
+  std::int64_t steps = 0;    // policy steps (settle steps excluded)
+  std::int64_t renders = 0;  // full observations rendered
+  std::int64_t scene_builds = 0;
+};
+
+// A task scene + episode kept across episodes of the same start.
+struct CachedStart {
+  std::string key;  // task id + "#" + init index
+  std::unique_ptr<sim::Episode> episode;
+};
+
+class EpisodeRunner {
+ public:
+  EpisodeRunner(PolicySpec policy, RunnerOptions options = {});
+  ~EpisodeRunner();
+
+  // Runs one episode. Throws foresight::Error for bad specs (unknown task or method, a latency
+  // the scheduler rejects); a physics failure or timeout is a normal, unsuccessful record.
+  EpisodeRecord Run(const EpisodeSpec& spec);
+
+  // The scene + episode of (task, init), built or taken from the cache (exposed for the
+  // real-time executor, which drives the same episodes).
+  sim::Episode& StartFor(const sim::TaskSpec& task, int init_index);
+  // The policy for the next episode (a fresh one when the entry is not reusable).
+  Policy& PolicyForEpisode();
+  // Scheduler for `spec` on the current policy, Reset for the episode; sets `ctx`.
+  std::unique_ptr<Scheduler> MakeScheduler(const EpisodeSpec& spec, const std::string& prompt,
+                                           Policy& policy);
+  // Fills identity fields of a record from a spec.
+  static void FillIdentity(const EpisodeSpec& spec, const sim::TaskSpec& task,
+                           EpisodeRecord& rec);
+
+  const RunnerCounters& counters() const { return counters_; }
+  const RunnerOptions& options() const { return options_; }
+  bool renders_images() const { return render_images_; }
+
+ private:
+  PolicySpec policy_spec_;
+  PolicyEntry policy_entry_;
+  RunnerOptions options_;
+  bool render_images_ = true;
+  std::unique_ptr<Policy> policy_;
+  bool policy_used_ = false;
+  std::list<CachedStart> cache_;  // most recently used first
+  RunnerCounters counters_;
+};
+
+// The YAML section for `spec`'s scheduler with theta applied (foresight_sched only).
+YAML::Node SchedulerConfigFor(const EpisodeSpec& spec);
+
+// "timeout", "physics: <reason>", or "" on success.
+std::string FailureReason(const sim::Episode& episode);
+
+}  // namespace foresight
+
+#endif  // FORESIGHT_BENCH_RUNNER_EPISODE_RUNNER_H_

@@ -1,0 +1,115 @@
+// Sweep configs (configs/sweeps/*.yaml): what to evaluate, resolved to a list of episodes.
+//
+//   name: default                  # run name: results/<name> unless --out is given
+//   seed: 0                        # episode seed = SeedFor({seed, FNV(task id), init})
+//   control_hz: 20                 # environment control frequency (reaction_ms, Hz fields)
+//   policy: {name: scripted, config: {}}          # bench/runner/policy_factory.h
+//   suites: [libero_spatial, libero_object, libero_goal, libero_10]
+//   tasks: [0, 1]                  # task indices within each suite, or "all"
+//   init_states: 3                 # the first N evaluation states, or a list [0, 4, 9]
+//   methods: [sync, naive_async, rtc, vlash, foresight, foresight_sched]
+//   latency_steps: [1, 5, 9]       # Delta values (every method except sync)
+//   expert_latency_steps: auto     # Delta_ae: auto = ceil(Delta / 3), or one integer
+//   device: {profile: configs/devices/thor.yaml, path: optimized, correction_ms: 0}
+//                                  # optional, instead of latency_steps: Delta from a profile
+//   sync_latency_steps: [0]        # sync forms Table 1's top row: run once per start
+//   theta: -0.5                    # foresight_sched threshold of the main table
+//   schedulers: {rtc: {beta: 5}}   # per-method YAML sections (registry ParseConfig)
+//   theta_ablation:                # optional extra product for the theta figure
+//     suites: [libero_spatial]     # default: the main suites
+//     tasks: all                   # default: the main tasks
+//     init_states: 3               # default: the main init states
+//     latency_steps: [5]
+//     thetas: [-0.1, -0.3, -0.5, -0.7, -0.9]
+//                                  # also runs foresight (no scheduling) at these Delta as
+//                                  # the ablation's reference
+// Unknown keys and bad values throw foresight::Error "<file>:<line>: field '<key>' ...".
+#ifndef FORESIGHT_BENCH_SWEEP_SWEEP_CONFIG_H_
+#define FORESIGHT_BENCH_SWEEP_SWEEP_CONFIG_H_
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench/runner/episode_runner.h"
+#include "bench/runner/policy_factory.h"
+
+namespace foresight {
+
+struct ThetaAblation {
+  std::vector<std::string> suites;
+  std::vector<int> tasks;  // indices within each suite; empty = all
+  std::vector<int> init_states;
+  std::vector<int> latency_steps;
+  std::vector<double> thetas;
+};
+
+struct DeviceLatencySpec {
+  std::string profile;  // path of configs/devices/*.yaml (repo-relative or absolute)
+  std::string path = "naive";
+  double correction_ms = 0.0;
+};
+
+struct SweepConfig {
+  std::string file;  // where it was read from
+  std::string name = "sweep";
+  std::uint64_t seed = 0;
+  double control_hz = 20.0;
+  PolicySpec policy;
+  std::vector<std::string> suites;
+  std::vector<int> tasks;  // empty = all tasks of each suite
+  std::vector<int> init_states;
+  std::vector<std::string> methods;
+  std::vector<int> latency_steps;
+  int expert_latency_steps = -1;  // -1 = ceil(Delta / 3)
+  std::optional<DeviceLatencySpec> device;
+  std::vector<int> sync_latency_steps = {0};
+  double theta = -0.5;
+  YAML::Node schedulers;  // mapping method -> section
+  std::optional<ThetaAblation> theta_ablation;
+};
+
+// Parses a sweep config file; `overrides` are "key=value" strings (--set) applied to the YAML
+// before parsing, keys dotted for nested mappings ("theta_ablation.thetas=[-0.2,-0.4]"),
+// values parsed as YAML. Throws foresight::Error naming file:line:field.
+SweepConfig LoadSweepConfig(const std::string& path,
+                            const std::vector<std::string>& overrides = {});
+SweepConfig ParseSweepConfig(const YAML::Node& root, const std::string& file);
+
+// The config with every default made explicit, loadable again by LoadSweepConfig.
+std::string ResolvedSweepYaml(const SweepConfig& config);
+
+// One episode of the sweep, with its group ("main" or "theta_ablation").
+struct SweepPoint {
+  EpisodeSpec spec;
+  std::string group;
+};
+
+// The cartesian product(s), ordered by suite, task, init state (so consecutive episodes reuse
+// a compiled scene), then method, Delta, theta. No two points share an EpisodeKey (the theta
+// ablation's points that coincide with main ones are dropped).
+std::vector<SweepPoint> ExpandSweep(const SweepConfig& config);
+
+// The EpisodeKey a point's record will have.
+std::string PointKey(const SweepPoint& point);
+
+// Delta_ae for Delta under the config (device profile or auto / fixed).
+LatencyModel SweepLatency(const SweepConfig& config, int latency_steps);
+
+// "i/N" with 0 <= i < N. Throws Error otherwise.
+struct Shard {
+  int index = 0;
+  int count = 1;
+};
+Shard ParseShard(const std::string& text);
+// The points of shard `s` (every N-th point starting at i): the shards partition the sweep.
+std::vector<SweepPoint> ShardPoints(const std::vector<SweepPoint>& points, const Shard& s);
+
+// Checks every (method, Delta, Delta_ae, theta) combination by creating and resetting its
+// scheduler on the configured policy; throws Error naming the config file and combination.
+void ValidateSweep(const SweepConfig& config, const std::vector<SweepPoint>& points);
+
+}  // namespace foresight
+
+#endif  // FORESIGHT_BENCH_SWEEP_SWEEP_CONFIG_H_

@@ -1,0 +1,261 @@
+#include "bench/sweep/sweep_run.h"
+
+#include <sys/utsname.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <ctime>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "bench/records/jsonl.h"
+#include "core/error.h"
+#include "core/paths.h"
+#include "core/progress.h"
+
+namespace fs = std::filesystem;
+
+namespace foresight {
+namespace {
+
+std::string ReadText(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// The YAML body without comment lines.
+std::string StripComments(const std::string& text) {
+  std::stringstream in(text);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '#') continue;
+    out += line + "\n";
+  }
+  return out;
+}
+
+std::string UtcNow() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+bool IsLogFile(const fs::path& p) {
+  const std::string name = p.filename().string();
+  return name.rfind("episodes", 0) == 0 && p.extension() == ".jsonl";
+}
+
+// Same episode, possibly run twice (e.g. a shard file and the merged file).
+bool SameOutcome(const EpisodeRecord& a, const EpisodeRecord& b) {
+  nlohmann::json ja = ToJson(a), jb = ToJson(b);
+  ja.erase("wall_time_s");
+  jb.erase("wall_time_s");
+  return ja == jb;
+}
+
+void WriteConfig(const SweepConfig& config, const std::string& dir) {
+  const std::string body = ResolvedSweepYaml(config);
+  const std::string path = dir + "/config.resolved.yaml";
+  if (fs::exists(path)) {
+    FS_CHECK(StripComments(ReadText(path)) == StripComments(body), path,
+             " holds a different sweep config; use another --out directory (or delete it) to "
+             "run this config");
+    return;
+  }
+  std::ofstream f(path, std::ios::binary);
+  FS_CHECK(f.good(), path, ": cannot write");
+  f << "# Resolved sweep config (every default explicit); rerun with\n"
+    << "#   foresight eval --config " << path << "\n"
+    << "# source config: " << config.file << "\n"
+    << "# git revision: " << GitRevision() << "\n"
+    << "# machine: " << MachineDescription() << "\n"
+    << "# started: " << UtcNow() << "\n"
+    << body;
+  FS_CHECK(f.good(), path, ": write failed");
+}
+
+}  // namespace
+
+std::string MachineDescription() {
+  char host[256] = "?";
+  gethostname(host, sizeof(host) - 1);
+  struct utsname u {};
+  uname(&u);
+  return StrCat(host, ", ", std::thread::hardware_concurrency(), " cores, ", u.sysname, " ",
+                u.release, " ", u.machine);
+}
+
+std::string ShardLogPath(const std::string& dir, const Shard& s) {
+  if (s.count == 1) return dir + "/episodes.jsonl";
+  return StrCat(dir, "/episodes.shard-", s.index, "-of-", s.count, ".jsonl");
+}
+
+std::vector<EpisodeRecord> ReadRunRecords(const std::string& dir) {
+  std::vector<std::string> files;
+  if (fs::is_directory(dir)) {
+    for (const auto& e : fs::directory_iterator(dir)) {
+      if (e.is_regular_file() && IsLogFile(e.path())) files.push_back(e.path().string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  std::vector<EpisodeRecord> out;
+  std::map<std::string, size_t> index;
+  for (const auto& file : files) {
+    EpisodeLog log = ReadEpisodeLog(file);
+    for (auto& r : log.records) {
+      const std::string key = EpisodeKey(r);
+      auto it = index.find(key);
+      if (it != index.end()) {
+        FS_CHECK(SameOutcome(out[it->second], r), file, ": episode ", key,
+                 " has a different outcome in another file of ", dir);
+        continue;
+      }
+      index.emplace(key, out.size());
+      out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
+SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
+  FS_CHECK(options.jobs >= 1 && options.jobs <= 256, "--jobs must be in [1, 256], got ",
+           options.jobs);
+  const auto t0 = std::chrono::steady_clock::now();
+  SweepSummary sum;
+  sum.out_dir = options.out_dir.empty() ? RepoPath("results/" + config.name) : options.out_dir;
+  fs::create_directories(sum.out_dir);
+  const std::vector<SweepPoint> all = ExpandSweep(config);
+  ValidateSweep(config, all);
+  WriteConfig(config, sum.out_dir);
+  const std::vector<SweepPoint> points = ShardPoints(all, options.shard);
+  sum.total_points = static_cast<long long>(points.size());
+  sum.log_path = ShardLogPath(sum.out_dir, options.shard);
+
+  std::set<std::string> completed;
+  for (const auto& r : ReadRunRecords(sum.out_dir)) completed.insert(EpisodeKey(r));
+  std::vector<const SweepPoint*> todo;
+  for (const auto& p : points) {
+    if (completed.count(PointKey(p)) == 0) todo.push_back(&p);
+  }
+  sum.already_done = sum.total_points - static_cast<long long>(todo.size());
+
+  EpisodeLogWriter writer(sum.log_path);
+  std::mutex write_mu;
+  std::atomic<size_t> next{0};
+  std::atomic<long long> appended{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr error;
+  std::atomic<long long> steps{0}, renders{0};
+  std::unique_ptr<Progress> progress;
+  if (options.progress) {
+    progress = std::make_unique<Progress>(StrCat("eval ", config.name), sum.total_points,
+                                          sum.already_done);
+  }
+  RunnerOptions ropt;
+  ropt.control_hz = config.control_hz;
+  auto worker = [&] {
+    try {
+      EpisodeRunner runner(config.policy, ropt);
+      while (!stop) {
+        const size_t i = next++;
+        if (i >= todo.size()) break;
+        EpisodeRecord rec = runner.Run(todo[i]->spec);
+        {
+          std::lock_guard<std::mutex> lock(write_mu);
+          if (stop) break;  // the hook fired in another worker: behave like a kill
+          writer.Append(rec);
+          const long long n = ++appended;
+          if (options.stop_after_episodes >= 0 && n >= options.stop_after_episodes) stop = true;
+        }
+        if (progress) {
+          progress->Advance(1, StrCat(rec.method, " d=", rec.latency_steps,
+                                      rec.success ? " ok" : " fail"));
+        }
+      }
+      steps += runner.counters().steps;
+      renders += runner.counters().renders;
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(write_mu);
+      if (!error) error = std::current_exception();
+      stop = true;
+    }
+  };
+  std::vector<std::thread> threads;
+  const int jobs = std::max(1, std::min<int>(options.jobs, static_cast<int>(todo.size())));
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (auto& t : threads) t.join();
+  if (progress) progress->Finish();
+  if (error) std::rethrow_exception(error);
+
+  sum.ran = appended;
+  sum.steps = steps;
+  sum.renders = renders;
+  sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  sum.episodes_per_hour = sum.wall_s > 0 ? sum.ran * 3600.0 / sum.wall_s : 0.0;
+  sum.complete = sum.already_done + sum.ran == sum.total_points;
+
+  nlohmann::json info;
+  info["time"] = UtcNow();
+  info["git_revision"] = GitRevision();
+  info["machine"] = MachineDescription();
+  info["jobs"] = options.jobs;
+  info["shard"] = StrCat(options.shard.index, "/", options.shard.count);
+  info["policy"] = config.policy.name;
+  info["points"] = sum.total_points;
+  info["already_done"] = sum.already_done;
+  info["ran"] = sum.ran;
+  info["wall_s"] = sum.wall_s;
+  info["episodes_per_hour"] = sum.episodes_per_hour;
+  info["policy_steps"] = sum.steps;
+  info["renders"] = sum.renders;
+  std::ofstream f(sum.out_dir + "/run_info.jsonl", std::ios::app);
+  f << info.dump() << "\n";
+  return sum;
+}
+
+MergeSummary MergeRun(const std::string& dir) {
+  FS_CHECK(fs::is_directory(dir), dir, ": no such run directory");
+  MergeSummary m;
+  std::vector<EpisodeRecord> records = ReadRunRecords(dir);
+  std::map<std::string, size_t> order;
+  const std::string cfg = dir + "/config.resolved.yaml";
+  if (fs::exists(cfg)) {
+    const std::vector<SweepPoint> points = ExpandSweep(LoadSweepConfig(cfg));
+    for (const auto& p : points) order.emplace(PointKey(p), order.size());
+    m.expected = static_cast<long long>(points.size());
+  }
+  std::stable_sort(records.begin(), records.end(),
+                   [&](const EpisodeRecord& a, const EpisodeRecord& b) {
+                     auto ia = order.find(EpisodeKey(a)), ib = order.find(EpisodeKey(b));
+                     const size_t x = ia == order.end() ? order.size() : ia->second;
+                     const size_t y = ib == order.end() ? order.size() : ib->second;
+                     return x < y;
+                   });
+  m.path = dir + "/episodes.jsonl";
+  const std::string tmp = m.path + ".merge-tmp";
+  fs::remove(tmp);
+  {
+    EpisodeLogWriter w(tmp);
+    for (const auto& r : records) w.Append(r);
+  }
+  fs::rename(tmp, m.path);
+  m.records = static_cast<long long>(records.size());
+  long long found = 0;
+  for (const auto& r : records) found += order.count(EpisodeKey(r));
+  m.missing = m.expected > 0 ? m.expected - found : 0;
+  return m;
+}
+
+}  // namespace foresight

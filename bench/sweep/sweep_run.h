@@ -1,0 +1,74 @@
+// Running a sweep: parallel workers, resumable append-only JSONL, shards and their merge.
+//
+// Layout of a run directory (results/<name>/):
+//   config.resolved.yaml           the config with all defaults, headed by a comment with the
+//                                  git revision, machine and start time (loadable again)
+//   episodes.jsonl                 records of an unsharded run, or the merge of the shards
+//   episodes.shard-<i>-of-<N>.jsonl  records of shard i
+//   run_info.jsonl                 one line per invocation (revision, machine, jobs, shard,
+//                                  episodes run, wall time, episodes/hour)
+// Every finished episode is appended and flushed at once; a rerun with the same config skips
+// every episode already in any episodes*.jsonl of the directory, so an interrupted sweep
+// resumes without repeating or losing one. A directory holding a different resolved config is
+// refused.
+#ifndef FORESIGHT_BENCH_SWEEP_SWEEP_RUN_H_
+#define FORESIGHT_BENCH_SWEEP_SWEEP_RUN_H_
+
+#include <string>
+#include <vector>
+
+#include "bench/records/episode_record.h"
+#include "bench/sweep/sweep_config.h"
+
+namespace foresight {
+
+struct SweepOptions {
+  std::string out_dir;  // run directory; empty = RepoPath("results/" + config.name)
+  int jobs = 2;         // worker threads, each with its own EpisodeRunner (Env, policy)
+  Shard shard;          // {0, 1} = everything
+  bool progress = true;  // progress bar + ETA on stderr
+  // Test hook: stop after this many episodes were appended in this invocation (-1 = never),
+  // leaving the directory exactly as a kill between two episodes would.
+  int stop_after_episodes = -1;
+};
+
+struct SweepSummary {
+  std::string out_dir;
+  std::string log_path;          // this shard's JSONL
+  long long total_points = 0;    // points of this shard
+  long long already_done = 0;    // skipped (found in the directory)
+  long long ran = 0;             // run by this invocation
+  double wall_s = 0.0;
+  double episodes_per_hour = 0.0;  // ran / wall time
+  long long steps = 0;             // policy steps run
+  long long renders = 0;
+  bool complete = false;         // every point of the shard has a record
+};
+
+// Runs (or resumes) the sweep. Throws foresight::Error on config problems or a failing episode
+// (records written so far stay valid).
+SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options);
+
+// The JSONL file of a shard inside `dir`.
+std::string ShardLogPath(const std::string& dir, const Shard& shard);
+
+// Every record in dir's episodes*.jsonl files, deduplicated by EpisodeKey (identical records
+// apart from wall_time_s; a conflicting duplicate throws).
+std::vector<EpisodeRecord> ReadRunRecords(const std::string& dir);
+
+struct MergeSummary {
+  long long records = 0;
+  long long expected = 0;  // points of the run's config (0 if it has none)
+  long long missing = 0;
+  std::string path;
+};
+// Combines the shard files of `dir` into episodes.jsonl (ordered as the sweep's points), via a
+// temporary file and rename. The shard files are kept.
+MergeSummary MergeRun(const std::string& dir);
+
+// "hostname, N cores, OS release".
+std::string MachineDescription();
+
+}  // namespace foresight
+
+#endif  // FORESIGHT_BENCH_SWEEP_SWEEP_RUN_H_

@@ -1,0 +1,20 @@
+# The default evaluation: a few tasks per suite, a few init states, Delta in {1, 5, 9}, every
+# method, plus a small theta ablation. `foresight eval` with no flags runs this.
+# Format: bench/sweep/sweep_config.h.
+name: default
+seed: 0
+control_hz: 20
+# The scripted fake policy until the pi0.5 checkpoints land; then: {name: pi05, config: {...}}
+policy: {name: scripted}
+suites: [libero_spatial, libero_object, libero_goal, libero_10]
+tasks: [0, 1]
+init_states: 3
+methods: [sync, naive_async, rtc, vlash, foresight, foresight_sched]
+latency_steps: [1, 5, 9]
+expert_latency_steps: auto
+sync_latency_steps: [0]
+theta: -0.5
+theta_ablation:
+  suites: [libero_spatial]
+  latency_steps: [5]
+  thetas: [-0.2, -0.35, -0.5, -0.65, -0.8]

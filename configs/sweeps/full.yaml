@@ -1,0 +1,20 @@
+# The whole Table 1 analogue: 4 suites x 10 tasks x 20 init states x Delta = 1..9 x every
+# method, Sync on top, plus the theta ablation on LIBERO-Spatial at Delta = 5 (the paper's
+# Figure: success rate and control frequency vs theta). 36,800 + 1,000 episodes: run it in
+# shards (--shard i/N) and merge (`foresight eval merge results/full`).
+name: full
+seed: 0
+control_hz: 20
+policy: {name: scripted}
+suites: [libero_spatial, libero_object, libero_goal, libero_10]
+tasks: all
+init_states: 20
+methods: [sync, naive_async, rtc, vlash, foresight, foresight_sched]
+latency_steps: [1, 2, 3, 4, 5, 6, 7, 8, 9]
+expert_latency_steps: auto
+sync_latency_steps: [0]
+theta: -0.5
+theta_ablation:
+  suites: [libero_spatial]
+  latency_steps: [5]
+  thetas: [-0.1, -0.2, -0.3, -0.4, -0.6, -0.7, -0.8, -0.9]

@@ -1,0 +1,15 @@
+# Real-time executor vs virtual clock (`foresight eval --realtime`): the scripted policy with an
+# emulated device latency (real sleeps) so Delta comes from measured wall time.
+name: realtime_check
+seed: 0
+control_hz: 20
+policy:
+  name: scripted
+  emulate_latency_ms: {vlm_ms: 120, expert_ms: 60, correction_ms: 5}
+suites: [libero_spatial, libero_goal]
+tasks: [0]
+init_states: 2
+methods: [sync, naive_async, rtc, vlash, foresight, foresight_sched]
+latency_steps: [4]
+sync_latency_steps: [4]
+theta: -0.5
