@@ -58,7 +58,9 @@ const char* kStyle =
     "set terminal pngcairo size %d,%d font 'DejaVu Sans,10'\n"
     "set output '%s'\n"
     "set grid\n"
-    "set key outside right top\n";
+    "set key inside bottom left box opaque\n"
+    "set termoption noenhanced\n"
+    "set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05\n";
 
 std::string Header(int w, int h, const std::string& png) {
   char buf[512];
@@ -108,7 +110,7 @@ void SuccessVsDelta(const std::vector<EpisodeRecord>& recs, const std::string& d
   const int rows = (static_cast<int>(suites.size()) + cols - 1) / cols;
   std::string gp = Header(560 * cols + 160, 380 * rows, png);
   gp += StrCat("set multiplot layout ", rows, ",", cols, " title 'Success rate vs latency'\n");
-  gp += "set xlabel 'latency {/Symbol D} (control steps)'\nset ylabel 'success rate (%)'\n";
+  gp += "set xlabel 'latency Δ (control steps)'\nset ylabel 'success rate (%)'\n";
   gp += "set yrange [0:100]\n";
   int b = 0;
   for (const auto& s : suites) {
@@ -166,8 +168,8 @@ void ThetaAblationPlot(const std::vector<EpisodeRecord>& all, const SweepConfig&
   WriteFile(dat, text, out);
   const std::string png = dir + "/theta_ablation.png";
   std::string gp = Header(1100, 420, png);
-  gp += "set multiplot layout 1,2 title 'Confidence threshold {/Symbol q} (foresight+sched)'\n";
-  gp += "set xlabel '{/Symbol q}'\n";
+  gp += "set multiplot layout 1,2 title 'Confidence threshold θ (foresight+sched)'\n";
+  gp += "set xlabel 'θ'\nset format x '%.2f'\nset key inside top left box opaque\n";
   for (int panel = 0; panel < 2; ++panel) {
     gp += panel == 0 ? "set ylabel 'success rate (%)'\nset yrange [0:100]\n"
                      : "set ylabel 'control frequency (chunks / s)'\nset autoscale y\n";
@@ -175,10 +177,10 @@ void ThetaAblationPlot(const std::vector<EpisodeRecord>& all, const SweepConfig&
     for (size_t i = 0; i < t.latency_steps.size(); ++i) {
       const int d = t.latency_steps[i];
       line += StrCat(i ? ", " : "", "'", dat, "' index ", i, " using 2:", panel == 0 ? 3 : 4,
-                     " with linespoints lw 2 pt 7 title '+Sched {/Symbol D}=", d, "'");
+                     " with linespoints lw 2 pt 7 title '+Sched Δ=", d, "'");
       if (ref.count(d)) {
         line += StrCat(", ", panel == 0 ? ref[d].rate() : ref[d].hz(),
-                       " with lines dt 2 lw 2 title 'Ours w/o sched {/Symbol D}=", d, "'");
+                       " with lines dt 2 lw 2 title 'Ours w/o sched Δ=", d, "'");
       }
     }
     gp += line + "\n";
@@ -219,14 +221,14 @@ void ConfidencePlot(const std::vector<EpisodeRecord>& all, const std::string& di
   WriteFile(dat, text, out);
   const std::string png = dir + "/confidence_episode.png";
   std::string gp = Header(1000, 400, png);
-  gp += StrCat("set title '", best->task, " (init ", best->init_index, ", {/Symbol D}=",
+  gp += StrCat("set title '", best->task, " (init ", best->init_index, ", Δ=",
                best->latency_steps, "): confidence over time, VLM calls marked' noenhanced\n");
-  gp += "set xlabel 'control step'\nset ylabel 'confidence {/Symbol k} of the chunk in use'\n";
+  gp += "set xlabel 'control step'\nset ylabel 'confidence κ of the chunk in use'\n";
   gp += StrCat("plot '", dat, "' index 0 using 1:2 with steps lw 2 title 'confidence', '", dat,
                "' index 1 using 1:2 with impulses lw 1 lc rgb 'red' notitle, '", dat,
                "' index 1 using 1:2 with points pt 7 ps 1 lc rgb 'red' title 'VLM call'");
   if (best->theta) {
-    gp += StrCat(", ", *best->theta, " with lines dt 2 lc rgb 'black' title '{/Symbol q}'");
+    gp += StrCat(", ", *best->theta, " with lines dt 2 lc rgb 'black' title 'θ'");
   }
   gp += "\n";
   const std::string script = dir + "/confidence_episode.gp";

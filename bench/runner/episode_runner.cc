@@ -108,14 +108,15 @@ EpisodeRecord EpisodeRunner::Run(const EpisodeSpec& spec) {
                       [&episode] { return episode.Observe(false).proprio; });
   episode.Reset();
   std::int64_t t = 0;
-  while (!episode.done()) {
+  const std::int64_t cap = options_.max_policy_steps > 0 ? options_.max_policy_steps : -1;
+  while (!episode.done() && t != cap) {
     obs.BeginStep();
     episode.Step(sched->Step(t, obs));
     ++t;
   }
   FillFromStats(sched->stats(), options_.control_hz, rec);
   rec.success = episode.success();
-  rec.failure_reason = FailureReason(episode);
+  rec.failure_reason = episode.done() ? FailureReason(episode) : "step_cap";
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++counters_.episodes;
   counters_.steps += t;

@@ -43,6 +43,9 @@ struct RunnerOptions {
   sim::EpisodeOptions episode;      // settle steps, image size, backend
   int scene_cache_size = 2;         // compiled (task, init) scenes kept per runner
   bool force_render = false;        // render on Full() even if the policy ignores images
+  // Stop after this many policy steps (0 = the task's own limit); a capped episode is
+  // unsuccessful with failure_reason "step_cap". For smoke runs and tests.
+  int max_policy_steps = 0;
 };
 
 // Counters for throughput accounting.

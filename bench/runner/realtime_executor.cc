@@ -226,7 +226,12 @@ RealtimeResult RunRealtimeEpisode(EpisodeRunner& runner, const EpisodeSpec& spec
   const auto start = Clock::now();
   Action last = sim::kWaitAction;
   std::int64_t tick = 0;
+  const int cap = runner.options().max_policy_steps;
   while (!episode.done()) {
+    {
+      std::lock_guard<std::mutex> lock(sh.mu);
+      if (cap > 0 && sh.next_virtual >= cap) break;
+    }
     const auto target = start + tick * period;
     std::this_thread::sleep_until(target);
     const auto now = Clock::now();
@@ -291,7 +296,7 @@ RealtimeResult RunRealtimeEpisode(EpisodeRunner& runner, const EpisodeSpec& spec
   EpisodeRecord& rec = result.record;
   FillFromStats(TruncateStats(sched->stats(), executed_virtual), runner.options().control_hz, rec);
   rec.success = episode.success();
-  rec.failure_reason = FailureReason(episode);
+  rec.failure_reason = episode.done() ? FailureReason(episode) : "step_cap";
   st.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   rec.wall_time_s = st.wall_s;
   return result;

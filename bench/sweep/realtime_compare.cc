@@ -37,6 +37,7 @@ RealtimeCompareSummary RunRealtimeComparison(const SweepConfig& config,
   const std::vector<SweepPoint> points = ExpandSweep(config);
   RunnerOptions ropt;
   ropt.control_hz = config.control_hz;
+  ropt.max_policy_steps = config.max_policy_steps;
   EpisodeRunner runner(config.policy, ropt);
   EpisodeRunner sim_runner(config.policy, ropt);
   std::ofstream log(dir + "/realtime.jsonl", std::ios::trunc);

@@ -97,6 +97,25 @@ YAML::Node StringsNode(const std::vector<std::string>& v) {
   return n;
 }
 
+// A deep copy whose empty mappings / sequences print as "{}" / "[]" on the key's line, so
+// emitting a parsed config reproduces the same text.
+YAML::Node Canonical(const YAML::Node& in) {
+  if (!in.IsDefined() || in.IsNull()) {
+    YAML::Node m(YAML::NodeType::Map);
+    m.SetStyle(YAML::EmitterStyle::Flow);
+    return m;
+  }
+  if (in.IsScalar()) return YAML::Clone(in);
+  YAML::Node out(in.IsMap() ? YAML::NodeType::Map : YAML::NodeType::Sequence);
+  if (in.IsMap()) {
+    for (const auto& kv : in) out[kv.first.as<std::string>()] = Canonical(kv.second);
+  } else {
+    for (const auto& x : in) out.push_back(Canonical(x));
+  }
+  if (in.size() == 0 || in.IsSequence()) out.SetStyle(YAML::EmitterStyle::Flow);
+  return out;
+}
+
 void ApplyOverride(YAML::Node& root, const std::string& text) {
   const size_t eq = text.find('=');
   FS_CHECK(eq != std::string::npos && eq > 0, "--set '", text, "': expected key=value");
@@ -132,7 +151,7 @@ SweepConfig LoadSweepConfig(const std::string& path, const std::vector<std::stri
 
 SweepConfig ParseSweepConfig(const YAML::Node& root, const std::string& file) {
   const YamlFields f(root, file);
-  f.RejectUnknown({"name", "seed", "control_hz", "policy", "suites", "tasks", "init_states",
+  f.RejectUnknown({"name", "seed", "control_hz", "max_policy_steps", "policy", "suites", "tasks", "init_states",
                    "methods", "latency_steps", "expert_latency_steps", "device",
                    "sync_latency_steps", "theta", "schedulers", "theta_ablation"});
   SweepConfig c;
@@ -144,6 +163,9 @@ SweepConfig ParseSweepConfig(const YAML::Node& root, const std::string& file) {
   c.control_hz = f.Get<double>("control_hz", 20.0);
   FS_CHECK(c.control_hz > 0 && c.control_hz <= 10000, f.Where("control_hz"),
            ": must be in (0, 10000], got ", c.control_hz);
+  c.max_policy_steps = f.Get<int>("max_policy_steps", 0);
+  FS_CHECK(c.max_policy_steps >= 0, f.Where("max_policy_steps"), ": must be >= 0, got ",
+           c.max_policy_steps);
   c.policy = ParsePolicySpec(f.Child("policy"));
   c.suites = Suites(f, "suites");
   c.tasks = IntList(f, "tasks", false, true);
@@ -224,7 +246,8 @@ std::string ResolvedSweepYaml(const SweepConfig& c) {
   n["name"] = c.name;
   n["seed"] = c.seed;
   n["control_hz"] = c.control_hz;
-  n["policy"] = PolicySpecToYaml(c.policy);
+  n["max_policy_steps"] = c.max_policy_steps;
+  n["policy"] = Canonical(PolicySpecToYaml(c.policy));
   n["suites"] = StringsNode(c.suites);
   if (c.tasks.empty()) {
     n["tasks"] = "all";
@@ -247,9 +270,7 @@ std::string ResolvedSweepYaml(const SweepConfig& c) {
   }
   n["sync_latency_steps"] = IntsNode(c.sync_latency_steps);
   n["theta"] = c.theta;
-  n["schedulers"] = c.schedulers.IsDefined() && !c.schedulers.IsNull()
-                        ? YAML::Clone(c.schedulers)
-                        : YAML::Node(YAML::NodeType::Map);
+  n["schedulers"] = Canonical(c.schedulers);
   if (c.theta_ablation) {
     const ThetaAblation& t = *c.theta_ablation;
     YAML::Node a;

@@ -3,6 +3,7 @@
 //   name: default                  # run name: results/<name> unless --out is given
 //   seed: 0                        # episode seed = SeedFor({seed, FNV(task id), init})
 //   control_hz: 20                 # environment control frequency (reaction_ms, Hz fields)
+//   max_policy_steps: 0            # cap per episode (0 = the task's limit); smoke runs only
 //   policy: {name: scripted, config: {}}          # bench/runner/policy_factory.h
 //   suites: [libero_spatial, libero_object, libero_goal, libero_10]
 //   tasks: [0, 1]                  # task indices within each suite, or "all"
@@ -56,6 +57,7 @@ struct SweepConfig {
   std::string name = "sweep";
   std::uint64_t seed = 0;
   double control_hz = 20.0;
+  int max_policy_steps = 0;  // 0 = the task's own step limit
   PolicySpec policy;
   std::vector<std::string> suites;
   std::vector<int> tasks;  // empty = all tasks of each suite

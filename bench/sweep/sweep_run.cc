@@ -25,24 +25,6 @@ namespace fs = std::filesystem;
 namespace foresight {
 namespace {
 
-std::string ReadText(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-// The YAML body without comment lines.
-std::string StripComments(const std::string& text) {
-  std::stringstream in(text);
-  std::string out;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] == '#') continue;
-    out += line + "\n";
-  }
-  return out;
-}
-
 std::string UtcNow() {
   const std::time_t t = std::time(nullptr);
   char buf[32];
@@ -69,7 +51,8 @@ void WriteConfig(const SweepConfig& config, const std::string& dir) {
   const std::string body = ResolvedSweepYaml(config);
   const std::string path = dir + "/config.resolved.yaml";
   if (fs::exists(path)) {
-    FS_CHECK(StripComments(ReadText(path)) == StripComments(body), path,
+    // compare as parsed configs, so formatting and comments do not matter
+    FS_CHECK(ResolvedSweepYaml(LoadSweepConfig(path)) == body, path,
              " holds a different sweep config; use another --out directory (or delete it) to "
              "run this config");
     return;
@@ -165,6 +148,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   }
   RunnerOptions ropt;
   ropt.control_hz = config.control_hz;
+  ropt.max_policy_steps = config.max_policy_steps;
   auto worker = [&] {
     try {
       EpisodeRunner runner(config.policy, ropt);

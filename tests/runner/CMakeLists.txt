@@ -1,0 +1,14 @@
+if(NOT TARGET foresight_runner)
+  return()
+endif()
+foresight_add_test(runner_test
+  SOURCES runner_test.cc sweep_config_test.cc
+  LIBS foresight_runner foresight_sweep)
+foresight_add_test(sweep_resume_test
+  SOURCES sweep_resume_test.cc
+  LIBS foresight_sweep foresight_report
+  LABELS slow)
+foresight_add_test(realtime_test
+  SOURCES realtime_test.cc
+  LIBS foresight_runner
+  LABELS slow)
