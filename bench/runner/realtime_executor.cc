@@ -221,6 +221,15 @@ RealtimeResult RunRealtimeEpisode(EpisodeRunner& runner, const EpisodeSpec& spec
     }
   });
 
+  {
+    // The robot stands at step 0 until the scheduler has released its first action (the
+    // committed band of the first request): a start-up wait, not a stall.
+    std::unique_lock<std::mutex> lock(sh.mu);
+    sh.snapshots[0] = episode.env().GetState();
+    sh.reached.emplace(0, Clock::now());
+    sh.cv.notify_all();
+    sh.cv.wait(lock, [&] { return sh.error || sh.released.count(0) > 0; });
+  }
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(1.0 / hz));
   const auto start = Clock::now();

@@ -8,7 +8,7 @@ control_hz: 20
 policy: {name: scripted}
 suites: [libero_spatial, libero_object, libero_goal, libero_10]
 tasks: [0, 1]
-init_states: 3
+init_states: 2
 methods: [sync, naive_async, rtc, vlash, foresight, foresight_sched]
 latency_steps: [1, 5, 9]
 expert_latency_steps: auto

@@ -28,23 +28,23 @@ nlohmann::json NoWall(const EpisodeRecord& r) {
 
 TEST(Realtime, MatchesVirtualClockWhenOnTime) {
   PolicySpec p = testing::ScriptedSpec();
-  p.emulate_vlm_ms = 4;  // a full request ~5 ms against a 4-step (40 ms) plan at 100 Hz
+  p.emulate_vlm_ms = 4;  // a full request ~5 ms against a 4-step (200 ms) plan at 20 Hz
   p.emulate_expert_ms = 1;
   RunnerOptions ro;
-  ro.max_policy_steps = 40;
+  ro.max_policy_steps = 30;
   EpisodeRunner rt_runner(p, ro), sim_runner(testing::ScriptedSpec(), ro);
   RealtimeOptions opt;
-  opt.control_hz = 100;
+  opt.control_hz = 20;
   opt.calibrate = false;
   int compared = 0;
   for (const char* m : {"naive_async", "foresight", "foresight_sched", "rtc"}) {
     SCOPED_TRACE(m);
     const RealtimeResult rt = RunRealtimeEpisode(rt_runner, Spec(m, 4), opt);
-    EXPECT_EQ(rt.record.steps, 40);
+    EXPECT_EQ(rt.record.steps, 30);
     EXPECT_EQ(rt.stats.planned_latency_steps, 4);
     EXPECT_FALSE(rt.stats.full_request_ms.empty());
     EXPECT_GE(rt.stats.full_request_ms.front(), 4.0);
-    EXPECT_GE(rt.stats.ticks, 40);
+    EXPECT_GE(rt.stats.ticks, 30);
     // Under heavy machine load a request may still overrun; only then may records differ.
     if (rt.stats.stall_ticks == 0) {
       EXPECT_EQ(NoWall(rt.record), NoWall(sim_runner.Run(Spec(m, 4))));

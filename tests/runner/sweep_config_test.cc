@@ -30,10 +30,10 @@ const char* kBase =
 TEST(SweepConfig, DefaultExpandsToTheProduct) {
   const SweepConfig c = LoadSweepConfig(RepoPath("configs/sweeps/default.yaml"));
   const auto points = ExpandSweep(c);
-  // 4 suites x 2 tasks x 3 inits x (sync once + 5 methods x 3 Delta) + theta ablation
-  // (1 suite x 2 tasks x 3 inits x 4 thetas other than the main -0.5; foresight at Delta 5 is
+  // 4 suites x 2 tasks x 2 inits x (sync once + 5 methods x 3 Delta) + theta ablation
+  // (1 suite x 2 tasks x 2 inits x 4 thetas other than the main -0.5; foresight at Delta 5 is
   // already in the main product)
-  EXPECT_EQ(points.size(), 4u * 2 * 3 * 16 + 2 * 3 * 4);
+  EXPECT_EQ(points.size(), 4u * 2 * 2 * 16 + 2 * 2 * 4);
   std::set<std::string> keys;
   for (const auto& p : points) EXPECT_TRUE(keys.insert(PointKey(p)).second) << PointKey(p);
   // ordered by start so scenes are reused
