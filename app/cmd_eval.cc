@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "app/command.h"
-#include "bench/report/default_job.h"
 #include "bench/report/report.h"
 #include "bench/sweep/realtime_compare.h"
 #include "bench/sweep/sweep_run.h"
@@ -29,11 +28,6 @@ struct EvalArgs {
 };
 
 void RunEval(const EvalArgs& a) {
-  if (a.config.empty() && a.sets.empty() && a.out.empty() && a.shard == "0/1" && !a.realtime) {
-    const int rc = RunDefaultEvaluation();
-    FS_CHECK(rc == 0, "default evaluation failed");
-    return;
-  }
   const std::string path = RepoPath(a.config.empty() ? "configs/sweeps/default.yaml" : a.config);
   const SweepConfig config = LoadSweepConfig(path, a.sets);
   if (a.realtime) {
@@ -50,10 +44,10 @@ void RunEval(const EvalArgs& a) {
   o.jobs = a.jobs;
   o.shard = ParseShard(a.shard);
   const SweepSummary s = RunSweep(config, o);
-  std::printf("%lld episodes run, %lld already done, of %lld in this shard; %.1f s, %.0f "
-              "episodes/hour -> %s\n",
-              s.ran, s.already_done, s.total_points, s.wall_s, s.episodes_per_hour,
-              s.log_path.c_str());
+  std::printf(
+      "%lld episodes run, %lld already done, of %lld in this shard; %.1f s, %.0f "
+      "episodes/hour -> %s\n",
+      s.ran, s.already_done, s.total_points, s.wall_s, s.episodes_per_hour, s.log_path.c_str());
   if (o.shard.count > 1) {
     std::printf("shard %d/%d %s; when all shards are done: foresight eval merge %s\n",
                 o.shard.index, o.shard.count, s.complete ? "complete" : "INCOMPLETE",

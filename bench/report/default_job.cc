@@ -13,8 +13,8 @@ int RunDefaultEvaluation() {
   SweepOptions opts;
   opts.jobs = 2;
   const SweepSummary s = RunSweep(config, opts);
-  std::printf("%lld episodes (%lld resumed) in %.1f s, %.0f episodes/hour -> %s\n",
-              s.ran, s.already_done, s.wall_s, s.episodes_per_hour, s.out_dir.c_str());
+  std::printf("%lld episodes (%lld resumed) in %.1f s, %.0f episodes/hour -> %s\n", s.ran,
+              s.already_done, s.wall_s, s.episodes_per_hour, s.out_dir.c_str());
   const ReportOutputs r = WriteReport(s.out_dir);
   std::printf("\n%s\n", r.table_markdown.c_str());
   for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());

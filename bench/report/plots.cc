@@ -161,7 +161,8 @@ void ThetaAblationPlot(const std::vector<EpisodeRecord>& all, const SweepConfig&
   for (int d : t.latency_steps) {
     text += StrCat("# Delta ", d, "\n");
     for (const auto& [k, a] : sched) {
-      if (k.first == d) text += StrCat(d, " ", k.second, " ", a.rate(), " ", a.hz(), " ", a.n, "\n");
+      if (k.first == d)
+        text += StrCat(d, " ", k.second, " ", a.rate(), " ", a.hz(), " ", a.n, "\n");
     }
     text += "\n\n";
   }
@@ -205,9 +206,9 @@ void ConfidencePlot(const std::vector<EpisodeRecord>& all, const std::string& di
   }
   if (best == nullptr) return;
   const std::string dat = dir + "/confidence_episode.dat";
-  std::string text = StrCat("# ", best->task, " init ", best->init_index, " Delta ",
-                            best->latency_steps, " theta ", best->theta ? *best->theta : 0.0,
-                            "\n# step confidence\n");
+  std::string text =
+      StrCat("# ", best->task, " init ", best->init_index, " Delta ", best->latency_steps,
+             " theta ", best->theta ? *best->theta : 0.0, "\n# step confidence\n");
   for (size_t i = 0; i < best->step_confidence.size(); ++i) {
     text += StrCat(i, " ", best->step_confidence[i], "\n");
   }
@@ -221,8 +222,8 @@ void ConfidencePlot(const std::vector<EpisodeRecord>& all, const std::string& di
   WriteFile(dat, text, out);
   const std::string png = dir + "/confidence_episode.png";
   std::string gp = Header(1000, 400, png);
-  gp += StrCat("set title '", best->task, " (init ", best->init_index, ", Δ=",
-               best->latency_steps, "): confidence over time, VLM calls marked' noenhanced\n");
+  gp += StrCat("set title '", best->task, " (init ", best->init_index, ", Δ=", best->latency_steps,
+               "): confidence over time, VLM calls marked' noenhanced\n");
   gp += "set xlabel 'control step'\nset ylabel 'confidence κ of the chunk in use'\n";
   gp += StrCat("plot '", dat, "' index 0 using 1:2 with steps lw 2 title 'confidence', '", dat,
                "' index 1 using 1:2 with impulses lw 1 lc rgb 'red' notitle, '", dat,

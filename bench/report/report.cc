@@ -91,9 +91,9 @@ std::string PerTaskMarkdown(const std::vector<EpisodeRecord>& recs, std::string&
     md += "| " + t + " |";
     for (const auto& m : methods) {
       auto it = cells[t].find(m);
-      md += it == cells[t].end() ? " - |"
-                                 : StrCat(" ", Pct(it->second.Mean(it->second.ok)), " (",
-                                          it->second.n, ") |");
+      md += it == cells[t].end()
+                ? " - |"
+                : StrCat(" ", Pct(it->second.Mean(it->second.ok)), " (", it->second.n, ") |");
     }
     md += "\n";
   }
@@ -114,8 +114,9 @@ std::string MetricsMarkdown(const std::vector<EpisodeRecord>& recs, std::string&
       "| method | Δ | episodes | success % | reaction (ms) | control freq (chunks/s) | VLM calls "
       "/ ep | pause steps / ep | mean κ | steps / ep | wall s / ep |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|\n";
-  csv = "method,latency_steps,episodes,success_rate,reaction_ms,effective_control_hz,"
-        "vlm_calls,pause_steps,mean_confidence,steps,wall_time_s\n";
+  csv =
+      "method,latency_steps,episodes,success_rate,reaction_ms,effective_control_hz,"
+      "vlm_calls,pause_steps,mean_confidence,steps,wall_time_s\n";
   for (const auto& m : MethodOrder(recs)) {
     for (const auto& [k, a] : cells) {
       if (k.first != m) continue;
@@ -164,15 +165,16 @@ std::string RenderWilsonMarkdown(const std::vector<EpisodeRecord>& recs) {
     if (std::find(suites.begin(), suites.end(), r.suite) == suites.end()) suites.push_back(r.suite);
     cells[{r.suite, MethodColumn(r), r.method == "sync" ? -1 : r.latency_steps}].Add(r);
   }
-  std::string md = "| suite | method | Δ | success % | 95% Wilson | episodes |\n|---|---|---|---|---|---|\n";
+  std::string md =
+      "| suite | method | Δ | success % | 95% Wilson | episodes |\n|---|---|---|---|---|---|\n";
   for (const auto& s : suites) {
     for (const auto& m : MethodOrder(recs)) {
       for (const auto& [k, a] : cells) {
         if (std::get<0>(k) != s || std::get<1>(k) != m) continue;
         const Interval w = WilsonInterval(a.ok, a.n);
-        md += StrCat("| ", s, " | ", m, " | ", std::get<2>(k) < 0 ? "sync" : std::to_string(std::get<2>(k)),
-                     " | ", Pct(a.Mean(a.ok)), " | [", Pct(w.low), ", ", Pct(w.high), "] | ", a.n,
-                     " |\n");
+        md += StrCat("| ", s, " | ", m, " | ",
+                     std::get<2>(k) < 0 ? "sync" : std::to_string(std::get<2>(k)), " | ",
+                     Pct(a.Mean(a.ok)), " | [", Pct(w.low), ", ", Pct(w.high), "] | ", a.n, " |\n");
       }
     }
   }

@@ -17,13 +17,13 @@
 namespace foresight {
 
 struct ReportOptions {
-  bool plots = true;           // run gnuplot (skipped with a warning when it is missing)
+  bool plots = true;  // run gnuplot (skipped with a warning when it is missing)
   std::string gnuplot = "gnuplot";
 };
 
 struct ReportOutputs {
-  std::string markdown;        // report.md path
-  std::string table_markdown;  // the Table-1 Markdown itself (to print)
+  std::string markdown;            // report.md path
+  std::string table_markdown;      // the Table-1 Markdown itself (to print)
   std::vector<std::string> files;  // everything written
   std::vector<std::string> warnings;
   long long episodes = 0;

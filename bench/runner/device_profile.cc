@@ -31,8 +31,8 @@ DeviceProfile LoadDeviceProfile(const std::string& path) {
       FS_CHECK(v >= 0, e.Where(k), ": must be >= 0 ms, got ", v);
     }
     FS_CHECK(d.total_ms + 1.0 >= d.vit_ms + d.llm_ms + d.expert_ms, e.Where("total_ms"), ": ",
-             d.total_ms, " ms is less than vit + llm + expert = ",
-             d.vit_ms + d.llm_ms + d.expert_ms, " ms");
+             d.total_ms,
+             " ms is less than vit + llm + expert = ", d.vit_ms + d.llm_ms + d.expert_ms, " ms");
     p.paths[name] = d;
   }
   FS_CHECK(!p.paths.empty(), f.Where("paths"), ": no execution paths");
@@ -55,8 +55,8 @@ LatencyProfile PathLatency(const DeviceProfile& profile, const std::string& path
   return LatencyProfile{vlm_ms, d.expert_ms, correction_ms};
 }
 
-LatencyModel DeviceLatency(const DeviceProfile& profile, const std::string& path,
-                           double control_hz, double correction_ms) {
+LatencyModel DeviceLatency(const DeviceProfile& profile, const std::string& path, double control_hz,
+                           double correction_ms) {
   return LatencyFromProfile(PathLatency(profile, path, correction_ms), control_hz);
 }
 

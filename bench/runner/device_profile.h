@@ -37,8 +37,8 @@ LatencyProfile PathLatency(const DeviceProfile& profile, const std::string& path
                            double correction_ms = 0.0);
 
 // Delta and Delta_ae for `profile` on `path` at `control_hz` (LatencyFromProfile's ceilings).
-LatencyModel DeviceLatency(const DeviceProfile& profile, const std::string& path,
-                           double control_hz, double correction_ms = 0.0);
+LatencyModel DeviceLatency(const DeviceProfile& profile, const std::string& path, double control_hz,
+                           double correction_ms = 0.0);
 
 }  // namespace foresight
 

@@ -25,10 +25,14 @@ YAML::Node SchedulerConfigFor(const EpisodeSpec& spec) {
 
 std::string FailureReason(const sim::Episode& episode) {
   switch (episode.status()) {
-    case sim::EpisodeStatus::kSuccess: return "";
-    case sim::EpisodeStatus::kTimeout: return "timeout";
-    case sim::EpisodeStatus::kFailed: return "physics: " + episode.failure_reason();
-    case sim::EpisodeStatus::kRunning: return "not finished";
+    case sim::EpisodeStatus::kSuccess:
+      return "";
+    case sim::EpisodeStatus::kTimeout:
+      return "timeout";
+    case sim::EpisodeStatus::kFailed:
+      return "physics: " + episode.failure_reason();
+    case sim::EpisodeStatus::kRunning:
+      return "not finished";
   }
   return "?";
 }
@@ -69,8 +73,7 @@ Policy& EpisodeRunner::PolicyForEpisode() {
 }
 
 std::unique_ptr<Scheduler> EpisodeRunner::MakeScheduler(const EpisodeSpec& spec,
-                                                        const std::string& prompt,
-                                                        Policy& policy) {
+                                                        const std::string& prompt, Policy& policy) {
   auto sched = CreateScheduler(spec.method, SchedulerConfigFor(spec), policy,
                                StrCat("scheduler '", spec.method, "'"));
   EpisodeContext ctx;

@@ -29,20 +29,20 @@ namespace foresight {
 
 // One sweep point.
 struct EpisodeSpec {
-  std::string task_id;            // sim::TaskSpec::id, e.g. "libero_goal/07_turn_on_stove"
-  int init_index = 0;             // evaluation init state
-  std::string method;             // scheduler registry name
-  YAML::Node scheduler_config;    // the method's YAML section (undefined = defaults)
-  LatencyModel latency;           // Delta, Delta_ae in control steps
-  std::optional<double> theta;    // foresight_sched's threshold (overrides the config's)
-  std::uint64_t seed = 0;         // episode seed (scheduler noise seeds derive from it)
+  std::string task_id;          // sim::TaskSpec::id, e.g. "libero_goal/07_turn_on_stove"
+  int init_index = 0;           // evaluation init state
+  std::string method;           // scheduler registry name
+  YAML::Node scheduler_config;  // the method's YAML section (undefined = defaults)
+  LatencyModel latency;         // Delta, Delta_ae in control steps
+  std::optional<double> theta;  // foresight_sched's threshold (overrides the config's)
+  std::uint64_t seed = 0;       // episode seed (scheduler noise seeds derive from it)
 };
 
 struct RunnerOptions {
-  double control_hz = 20.0;         // environment control frequency (LIBERO: 20 Hz)
-  sim::EpisodeOptions episode;      // settle steps, image size, backend
-  int scene_cache_size = 2;         // compiled (task, init) scenes kept per runner
-  bool force_render = false;        // render on Full() even if the policy ignores images
+  double control_hz = 20.0;     // environment control frequency (LIBERO: 20 Hz)
+  sim::EpisodeOptions episode;  // settle steps, image size, backend
+  int scene_cache_size = 2;     // compiled (task, init) scenes kept per runner
+  bool force_render = false;    // render on Full() even if the policy ignores images
   // Stop after this many policy steps (0 = the task's own limit); a capped episode is
   // unsuccessful with failure_reason "step_cap". For smoke runs and tests.
   int max_policy_steps = 0;
@@ -80,8 +80,7 @@ class EpisodeRunner {
   std::unique_ptr<Scheduler> MakeScheduler(const EpisodeSpec& spec, const std::string& prompt,
                                            Policy& policy);
   // Fills identity fields of a record from a spec.
-  static void FillIdentity(const EpisodeSpec& spec, const sim::TaskSpec& task,
-                           EpisodeRecord& rec);
+  static void FillIdentity(const EpisodeSpec& spec, const sim::TaskSpec& task, EpisodeRecord& rec);
 
   const RunnerCounters& counters() const { return counters_; }
   const RunnerOptions& options() const { return options_; }

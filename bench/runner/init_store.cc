@@ -11,8 +11,8 @@ struct InitStateStore::PerTask {
   std::mutex mu;
   bool loaded = false;
   bool stored = false;
-  std::vector<sim::InitState> states;                 // stored file, or generated prefix
-  std::map<int, sim::InitState> generated;            // generated on demand
+  std::vector<sim::InitState> states;                  // stored file, or generated prefix
+  std::map<int, sim::InitState> generated;             // generated on demand
   std::unique_ptr<sim::InitStateGenerator> generator;  // when not stored
 };
 

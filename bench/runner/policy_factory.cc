@@ -60,8 +60,8 @@ PolicySpec ParsePolicySpec(const YamlFields& f) {
       FS_CHECK(e.Get<double>(k, 0.0) >= 0, e.Where(k), ": must be >= 0 ms");
     }
   }
-  // Validate the policy config now so a typo fails before any episode runs.
-  CreatePolicy(s);
+  // The policy's own config is checked when it is created (ValidateSweep does so before any
+  // episode runs); parsing alone must stay cheap, since reports and merges parse configs too.
   return s;
 }
 

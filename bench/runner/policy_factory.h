@@ -51,6 +51,7 @@ struct PolicySpec {
 };
 
 // Parses a `policy:` section; throws Error with file:line:field for unknown keys or values.
+// Does not build the policy (CreatePolicy checks the policy's own config section).
 PolicySpec ParsePolicySpec(const YamlFields& fields);
 // The spec as YAML (for config.resolved.yaml).
 YAML::Node PolicySpecToYaml(const PolicySpec& spec);

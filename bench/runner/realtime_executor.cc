@@ -23,18 +23,16 @@ struct StopRequested {};
 
 double Ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
 
-int CeilSteps(double ms, double hz) {
-  return static_cast<int>(std::ceil(ms * hz / 1000.0 - 1e-9));
-}
+int CeilSteps(double ms, double hz) { return static_cast<int>(std::ceil(ms * hz / 1000.0 - 1e-9)); }
 
 // State shared by the control and inference threads; everything under `mu`.
 struct Shared {
   std::mutex mu;
   std::condition_variable cv;
-  std::map<std::int64_t, Action> released;  // virtual step -> action the robot may execute
+  std::map<std::int64_t, Action> released;          // virtual step -> action the robot may execute
   std::map<std::int64_t, sim::SimState> snapshots;  // state before virtual step k's action
   std::map<std::int64_t, Clock::time_point> reached;  // when the robot first stood at step k
-  std::int64_t next_virtual = 0;  // the robot's next virtual step
+  std::int64_t next_virtual = 0;                      // the robot's next virtual step
   bool stop = false;
   std::exception_ptr error;
 };
@@ -42,8 +40,7 @@ struct Shared {
 // The inference thread's view of the robot: observations of virtual step k from snapshots.
 class SnapshotObservation final : public ObservationSource {
  public:
-  SnapshotObservation(Shared& shared, const sim::Env& env, const sim::TaskScene& scene,
-                      bool render)
+  SnapshotObservation(Shared& shared, const sim::Env& env, const sim::TaskScene& scene, bool render)
       : shared_(shared), shadow_(env), scene_(scene), render_(render) {}
 
   void BeginStep(std::int64_t step) {
@@ -112,7 +109,8 @@ SchedulerStats TruncateStats(const SchedulerStats& s, std::int64_t steps) {
   if (out.step_confidence.size() > n) out.step_confidence.resize(n);
   if (out.step_obs_age.size() > n) out.step_obs_age.resize(n);
   if (out.step_request_age.size() > n) out.step_request_age.resize(n);
-  out.pause_steps = static_cast<int>(std::count(out.step_obs_age.begin(), out.step_obs_age.end(), -1));
+  out.pause_steps =
+      static_cast<int>(std::count(out.step_obs_age.begin(), out.step_obs_age.end(), -1));
   out.requests.erase(std::remove_if(out.requests.begin(), out.requests.end(),
                                     [&](const RequestRecord& r) { return r.issue_step >= steps; }),
                      out.requests.end());
@@ -208,8 +206,8 @@ RealtimeResult RunRealtimeEpisode(EpisodeRunner& runner, const EpisodeSpec& spec
         }
         std::lock_guard<std::mutex> lock(sh.mu);
         auto [it, inserted] = sh.released.emplace(k, a);
-        FS_CHECK(inserted || it->second == a, sched->name(),
-                 ": realtime: step ", k, " action differs from its committed band");
+        FS_CHECK(inserted || it->second == a, sched->name(), ": realtime: step ", k,
+                 " action differs from its committed band");
         sh.cv.notify_all();
       }
     } catch (const StopRequested&) {
@@ -230,8 +228,8 @@ RealtimeResult RunRealtimeEpisode(EpisodeRunner& runner, const EpisodeSpec& spec
     sh.cv.notify_all();
     sh.cv.wait(lock, [&] { return sh.error || sh.released.count(0) > 0; });
   }
-  const auto period = std::chrono::duration_cast<Clock::duration>(
-      std::chrono::duration<double>(1.0 / hz));
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / hz));
   const auto start = Clock::now();
   Action last = sim::kWaitAction;
   std::int64_t tick = 0;

@@ -30,25 +30,25 @@
 namespace foresight {
 
 struct RealtimeOptions {
-  double control_hz = 20.0;  // wall-clock tick rate (may differ from the env's nominal 20 Hz)
-  bool calibrate = true;     // measure Delta / Delta_ae before the episode (else use the spec's)
+  double control_hz = 20.0;   // wall-clock tick rate (may differ from the env's nominal 20 Hz)
+  bool calibrate = true;      // measure Delta / Delta_ae before the episode (else use the spec's)
   int calibration_calls = 3;  // timed request pairs for calibration (the max is used)
   double calibration_margin = 1.0;  // calibrated ms are multiplied by this before the ceiling
 };
 
 struct RealtimeStats {
-  int planned_latency_steps = 0;         // Delta the scheduler planned with
-  int planned_expert_latency_steps = 0;  // Delta_ae
+  int planned_latency_steps = 0;          // Delta the scheduler planned with
+  int planned_expert_latency_steps = 0;   // Delta_ae
   std::vector<double> full_request_ms;    // wall time of each full request (obs -> chunk)
   std::vector<double> expert_request_ms;  // of each expert-only request
-  double mean_effective_delta = 0.0;  // mean ceil(full_request_ms * hz / 1000)
+  double mean_effective_delta = 0.0;      // mean ceil(full_request_ms * hz / 1000)
   int max_effective_delta = 0;
   double mean_effective_delta_ae = 0.0;
   int max_effective_delta_ae = 0;
-  int stall_ticks = 0;      // ticks with no released action (policy slower than planned)
-  int late_ticks = 0;       // ticks that started more than half a period late
-  int ticks = 0;            // control ticks executed (virtual steps + stall ticks)
-  double wall_s = 0.0;      // episode wall time
+  int stall_ticks = 0;  // ticks with no released action (policy slower than planned)
+  int late_ticks = 0;   // ticks that started more than half a period late
+  int ticks = 0;        // control ticks executed (virtual steps + stall ticks)
+  double wall_s = 0.0;  // episode wall time
 };
 
 struct RealtimeResult {

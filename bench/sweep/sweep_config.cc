@@ -62,7 +62,8 @@ std::vector<std::string> Suites(const YamlFields& f, const std::string& key) {
 std::vector<int> Deltas(const YamlFields& f, const std::string& key) {
   auto out = f.Get<std::vector<int>>(key);
   FS_CHECK(!out.empty(), f.Where(key), ": must not be empty");
-  for (int d : out) FS_CHECK(d >= 0 && d <= 1000, f.Where(key), ": Delta must be in [0, 1000], got ", d);
+  for (int d : out)
+    FS_CHECK(d >= 0 && d <= 1000, f.Where(key), ": Delta must be in [0, 1000], got ", d);
   return out;
 }
 
@@ -151,8 +152,8 @@ SweepConfig LoadSweepConfig(const std::string& path, const std::vector<std::stri
 
 SweepConfig ParseSweepConfig(const YAML::Node& root, const std::string& file) {
   const YamlFields f(root, file);
-  f.RejectUnknown({"name", "seed", "control_hz", "max_policy_steps", "policy", "suites", "tasks", "init_states",
-                   "methods", "latency_steps", "expert_latency_steps", "device",
+  f.RejectUnknown({"name", "seed", "control_hz", "max_policy_steps", "policy", "suites", "tasks",
+                   "init_states", "methods", "latency_steps", "expert_latency_steps", "device",
                    "sync_latency_steps", "theta", "schedulers", "theta_ablation"});
   SweepConfig c;
   c.file = file;
@@ -316,7 +317,7 @@ std::vector<SweepPoint> ExpandSweep(const SweepConfig& c) {
   std::set<std::string> keys;
   auto section = [&](const std::string& m) {
     return c.schedulers.IsDefined() && c.schedulers[m] ? YAML::Clone(c.schedulers[m])
-                                                      : YAML::Node();
+                                                       : YAML::Node();
   };
   auto add = [&](const std::string& group, const std::vector<std::string>& suites,
                  const std::vector<int>& tasks, const std::vector<int>& inits,

@@ -164,8 +164,8 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
           if (options.stop_after_episodes >= 0 && n >= options.stop_after_episodes) stop = true;
         }
         if (progress) {
-          progress->Advance(1, StrCat(rec.method, " d=", rec.latency_steps,
-                                      rec.success ? " ok" : " fail"));
+          progress->Advance(
+              1, StrCat(rec.method, " d=", rec.latency_steps, rec.success ? " ok" : " fail"));
         }
       }
       steps += runner.counters().steps;

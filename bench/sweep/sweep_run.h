@@ -23,9 +23,9 @@
 namespace foresight {
 
 struct SweepOptions {
-  std::string out_dir;  // run directory; empty = RepoPath("results/" + config.name)
-  int jobs = 2;         // worker threads, each with its own EpisodeRunner (Env, policy)
-  Shard shard;          // {0, 1} = everything
+  std::string out_dir;   // run directory; empty = RepoPath("results/" + config.name)
+  int jobs = 2;          // worker threads, each with its own EpisodeRunner (Env, policy)
+  Shard shard;           // {0, 1} = everything
   bool progress = true;  // progress bar + ETA on stderr
   // Test hook: stop after this many episodes were appended in this invocation (-1 = never),
   // leaving the directory exactly as a kill between two episodes would.
@@ -34,15 +34,15 @@ struct SweepOptions {
 
 struct SweepSummary {
   std::string out_dir;
-  std::string log_path;          // this shard's JSONL
-  long long total_points = 0;    // points of this shard
-  long long already_done = 0;    // skipped (found in the directory)
-  long long ran = 0;             // run by this invocation
+  std::string log_path;        // this shard's JSONL
+  long long total_points = 0;  // points of this shard
+  long long already_done = 0;  // skipped (found in the directory)
+  long long ran = 0;           // run by this invocation
   double wall_s = 0.0;
   double episodes_per_hour = 0.0;  // ran / wall time
   long long steps = 0;             // policy steps run
   long long renders = 0;
-  bool complete = false;         // every point of the shard has a record
+  bool complete = false;  // every point of the shard has a record
 };
 
 // Runs (or resumes) the sweep. Throws foresight::Error on config problems or a failing episode

@@ -3,6 +3,7 @@
 name: realtime_check
 seed: 0
 control_hz: 20
+max_policy_steps: 120  # the fake policy never succeeds: 6 s of robot time per episode is enough
 policy:
   name: scripted
   emulate_latency_ms: {vlm_ms: 120, expert_ms: 60, correction_ms: 5}

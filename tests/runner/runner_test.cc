@@ -119,7 +119,7 @@ TEST(PolicyFactory, RegistryAndErrors) {
   EXPECT_TRUE(FindPolicy("test_dummy").needs_images);
   YAML::Node n = YAML::Load("{name: scripted, config: {chunk_len: 0}}");
   try {
-    ParsePolicySpec(YamlFields(n, "p.yaml"));
+    CreatePolicy(ParsePolicySpec(YamlFields(n, "p.yaml")));
     FAIL() << "expected an error";
   } catch (const Error& err) {
     EXPECT_NE(std::string(err.what()).find("chunk_len"), std::string::npos) << err.what();

@@ -1,10 +1,11 @@
 // Sweep configs: expansion, shards, overrides, the resolved round trip and bad-config errors.
+#include "bench/sweep/sweep_config.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <set>
 
-#include "bench/sweep/sweep_config.h"
 #include "core/error.h"
 #include "core/paths.h"
 #include "tests/runner/test_util.h"
@@ -57,8 +58,8 @@ TEST(SweepConfig, ShardsPartitionTheProductExactlyOnce) {
   for (int n : {1, 3, 7}) {
     std::multiset<std::string> seen;
     for (int i = 0; i < n; ++i) {
-      for (const auto& p : ShardPoints(points, ParseShard(std::to_string(i) + "/" +
-                                                          std::to_string(n)))) {
+      for (const auto& p :
+           ShardPoints(points, ParseShard(std::to_string(i) + "/" + std::to_string(n)))) {
         seen.insert(PointKey(p));
       }
     }
@@ -125,14 +126,15 @@ TEST(SweepConfig, BadConfigsNameFileLineAndField) {
   };
   for (const auto& c : cases) {
     const std::string msg = ErrorOf(c.yaml);
-    EXPECT_NE(msg.find(c.must_contain), std::string::npos)
-        << "yaml:\n" << c.yaml << "\nerror: " << msg;
+    EXPECT_NE(msg.find(c.must_contain), std::string::npos) << "yaml:\n"
+                                                           << c.yaml << "\nerror: " << msg;
   }
   // combinations a scheduler rejects fail before any episode runs
   const std::string dir = testing::TempDir("val");
   const SweepConfig c = LoadSweepConfig(testing::WriteFile(
-      dir + "/c.yaml", "name: t\npolicy: {name: scripted}\nsuites: [libero_spatial]\n"
-                       "tasks: [0]\ninit_states: 1\nmethods: [naive_async]\nlatency_steps: [12]\n"));
+      dir + "/c.yaml",
+      "name: t\npolicy: {name: scripted}\nsuites: [libero_spatial]\n"
+      "tasks: [0]\ninit_states: 1\nmethods: [naive_async]\nlatency_steps: [12]\n"));
   try {
     ValidateSweep(c, ExpandSweep(c));
     FAIL() << "expected an error";
