@@ -1,0 +1,143 @@
+#include "policy/train/checkpoint.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/paths.h"
+#include "policy/train/model_config_yaml.h"
+#include "policy/train/trained_processing.h"
+#include "policy/weights/module_loader.h"
+#include "policy/weights/tensor_map.h"
+
+namespace foresight::train {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void WriteText(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    FS_CHECK(out.good(), "cannot write ", tmp);
+    out << text;
+    FS_CHECK(out.good(), "error writing ", tmp);
+  }
+  fs::rename(tmp, path);
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  FS_CHECK(in.good(), "cannot read ", path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// Parses a model config YAML string through the regular loader (via a temporary file), so the
+// checkpoint's config gets exactly the same validation as configs/model/*.yaml.
+pi05::Pi05Config ParseModelYaml(const std::string& yaml, const std::string& where) {
+  const std::string tmp = (fs::temp_directory_path() /
+                           ("foresight_cfg_" + std::to_string(std::hash<std::string>{}(where + yaml)) +
+                            ".yaml")).string();
+  WriteText(tmp, yaml);
+  try {
+    pi05::Pi05Config c = pi05::LoadPi05Config(tmp);
+    fs::remove(tmp);
+    return c;
+  } catch (const std::exception& e) {
+    fs::remove(tmp);
+    throw Error(StrCat(where, ": bad foresight.model_config: ", e.what()));
+  }
+}
+
+}  // namespace
+
+void ExportCheckpoint(const std::string& dir, pi05::Pi05ModelImpl& model,
+                      correction::FutureCorrectionImpl* correction, const pi05::Pi05Config& cfg,
+                      const preprocess::NormStatsSet& stats,
+                      std::map<std::string, std::string> metadata, weights::DType dtype) {
+  fs::create_directories(dir);
+  const std::string cfg_yaml = ModelConfigToYaml(cfg);
+  WriteText(dir + "/model_config.yaml", cfg_yaml);
+  if (metadata.count("foresight.train_config"))
+    WriteText(dir + "/train_config.yaml", metadata["foresight.train_config"]);
+  preprocess::WriteNormStats(dir + "/norm_stats.json", stats);
+  metadata["foresight.model_config"] = cfg_yaml;
+  metadata["foresight.norm_stats"] = ReadText(dir + "/norm_stats.json");
+  std::optional<weights::DType> cast;
+  if (dtype != weights::DType::kF32) cast = dtype;
+  weights::SaveModule(model, dir + "/model.safetensors", metadata, cast);
+  const std::string corr_path = dir + "/correction.safetensors";
+  if (correction != nullptr) {
+    weights::SaveModule(*correction, corr_path,
+                        {{"foresight.model_config", cfg_yaml},
+                         {"foresight.part", "correction"}},
+                        cast);
+  } else if (fs::exists(corr_path)) {
+    fs::remove(corr_path);
+  }
+}
+
+CheckpointInfo ReadCheckpointInfo(const std::string& dir_in) {
+  CheckpointInfo info;
+  info.dir = RepoPath(dir_in);
+  const std::string model_path = info.dir + "/model.safetensors";
+  FS_CHECK(fs::exists(model_path), "checkpoint '", info.dir, "': no model.safetensors");
+  weights::TensorMap map = weights::TensorMap::Open(model_path);
+  info.metadata = map.metadata();
+  auto it = info.metadata.find("foresight.model_config");
+  FS_CHECK(it != info.metadata.end(), model_path,
+           ": no foresight.model_config in __metadata__ (not a foresight training checkpoint)");
+  info.model_config_yaml = it->second;
+  info.model_config = ParseModelYaml(it->second, model_path);
+  info.norm_stats = preprocess::LoadNormStats(info.dir + "/norm_stats.json");
+  auto tk = info.metadata.find("foresight.tokenizer_config");
+  info.tokenizer_config = tk != info.metadata.end() ? tk->second : "configs/tokenizer/small.yaml";
+  info.has_correction = fs::exists(info.dir + "/correction.safetensors");
+  return info;
+}
+
+void CheckSameConfig(const CheckpointInfo& info, const pi05::Pi05Config& expected) {
+  const auto diff = DiffConfigYaml(info.model_config_yaml, ModelConfigToYaml(expected));
+  if (diff.empty()) return;
+  std::string list;
+  for (size_t i = 0; i < diff.size() && i < 12; ++i) list += "\n  " + diff[i];
+  if (diff.size() > 12) list += StrCat("\n  ... and ", diff.size() - 12, " more");
+  throw Error(StrCat("checkpoint '", info.dir, "' was trained with model config '",
+                     info.model_config.name, "', which differs from the requested config '",
+                     expected.name, "' in ", diff.size(), " field(s) (checkpoint != requested):",
+                     list));
+}
+
+void LoadCheckpointWeights(const CheckpointInfo& info, const pi05::Pi05Config& expected,
+                           pi05::Pi05ModelImpl& model,
+                           correction::FutureCorrectionImpl* correction) {
+  CheckSameConfig(info, expected);
+  weights::LoadCheckpoint(model, info.dir + "/model.safetensors", weights::Layout::kForesight);
+  if (correction != nullptr && info.has_correction)
+    weights::LoadCheckpoint(*correction, info.dir + "/correction.safetensors",
+                            weights::Layout::kForesight);
+}
+
+std::unique_ptr<pi05::Pi05Policy> LoadTrainedPolicy(const std::string& dir) {
+  CheckpointInfo info = ReadCheckpointInfo(dir);
+  const pi05::Pi05Config& cfg = info.model_config;
+  pi05::Pi05Model model(cfg);
+  correction::FutureCorrection corr{nullptr};
+  if (info.has_correction) {
+    corr = correction::FutureCorrection(cfg.correction, cfg.vlm.width, cfg.expert.width,
+                                        cfg.action_dim, cfg.proprio_dim);
+  }
+  LoadCheckpointWeights(info, cfg, *model, info.has_correction ? corr.get() : nullptr);
+  auto tok = text::LoadTokenizerConfig(RepoPath(info.tokenizer_config));
+  return std::make_unique<pi05::Pi05Policy>(model, corr,
+                                            MakeTrainedInputProcessing(info.norm_stats, tok));
+}
+
+}  // namespace foresight::train

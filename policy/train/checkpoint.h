@@ -1,0 +1,60 @@
+// Exported (inference) checkpoints of trained models.
+//
+// A checkpoint is a directory:
+//   model.safetensors       the π0.5 weights (the EMA weights of the run that made them)
+//   correction.safetensors  the future correction module (correction stages only)
+//   norm_stats.json         state/action statistics (openpi layout) the model was trained with
+//   model_config.yaml, train_config.yaml   the resolved configs (also in the metadata)
+// model.safetensors' __metadata__ holds foresight.model_config (YAML), foresight.train_config
+// (YAML), foresight.norm_stats (JSON), foresight.tokenizer_config (path), foresight.data_hash,
+// foresight.steps, foresight.mode, foresight.git_revision and foresight.command.
+#ifndef FORESIGHT_POLICY_TRAIN_CHECKPOINT_H_
+#define FORESIGHT_POLICY_TRAIN_CHECKPOINT_H_
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "policy/correction/correction.h"
+#include "policy/pi05/pi05_model.h"
+#include "policy/pi05/pi05_policy.h"
+#include "policy/preprocess/norm_stats.h"
+#include "policy/weights/dtype.h"
+
+namespace foresight::train {
+
+struct CheckpointInfo {
+  std::string dir;
+  std::map<std::string, std::string> metadata;  // model.safetensors' __metadata__
+  pi05::Pi05Config model_config;                // parsed from foresight.model_config
+  std::string model_config_yaml;
+  preprocess::NormStatsSet norm_stats;
+  std::string tokenizer_config;                 // path (repo-relative)
+  bool has_correction = false;
+};
+
+// Writes the directory (files replaced atomically one by one). `correction` may be null.
+void ExportCheckpoint(const std::string& dir, pi05::Pi05ModelImpl& model,
+                      correction::FutureCorrectionImpl* correction, const pi05::Pi05Config& cfg,
+                      const preprocess::NormStatsSet& stats,
+                      std::map<std::string, std::string> metadata, weights::DType dtype);
+
+// Reads the metadata and norm stats; throws foresight::Error naming the file on problems.
+CheckpointInfo ReadCheckpointInfo(const std::string& dir);
+
+// Throws foresight::Error listing the differing fields when the checkpoint was made with a
+// model config other than `expected`.
+void CheckSameConfig(const CheckpointInfo& info, const pi05::Pi05Config& expected);
+
+// Loads the weights into `model` (and `correction` when given and present); checks the config.
+void LoadCheckpointWeights(const CheckpointInfo& info, const pi05::Pi05Config& expected,
+                           pi05::Pi05ModelImpl& model, correction::FutureCorrectionImpl* correction);
+
+// The checkpoint's own config, weights, norm stats and tokenizer as a ready policy (correction
+// module attached when the checkpoint has one).
+std::unique_ptr<pi05::Pi05Policy> LoadTrainedPolicy(const std::string& dir);
+
+}  // namespace foresight::train
+
+#endif  // FORESIGHT_POLICY_TRAIN_CHECKPOINT_H_

@@ -1,0 +1,66 @@
+// Small libtorch helpers shared by the trainer and the correction evaluation.
+#ifndef FORESIGHT_POLICY_TRAIN_TORCH_HELPERS_H_
+#define FORESIGHT_POLICY_TRAIN_TORCH_HELPERS_H_
+
+#include <torch/torch.h>
+
+#include <string>
+#include <vector>
+
+#include "policy/correction/correction.h"
+#include "policy/pi05/pi05_model.h"
+#include "policy/train/batch_maker.h"
+
+namespace foresight::train {
+
+// "cpu" / "cuda" / "auto" (CUDA when available).
+torch::Device PickDevice(const std::string& name);
+
+// bf16 autocast on CUDA for the guard's lifetime (no-op when `enabled` is false).
+class CudaBf16Autocast {
+ public:
+  explicit CudaBf16Autocast(bool enabled);
+  ~CudaBf16Autocast();
+  CudaBf16Autocast(const CudaBf16Autocast&) = delete;
+  CudaBf16Autocast& operator=(const CudaBf16Autocast&) = delete;
+
+ private:
+  bool enabled_;
+};
+
+// Copies of host buffers as device tensors.
+torch::Tensor ToTensor(const std::vector<float>& v, at::IntArrayRef shape, torch::Device device);
+torch::Tensor ToTensor(const std::vector<std::int64_t>& v, at::IntArrayRef shape,
+                       torch::Device device);
+torch::Tensor ToBoolTensor(const std::vector<std::uint8_t>& v, at::IntArrayRef shape,
+                           torch::Device device);
+
+// The batch's time-t (or, with `future`, time-t+delta) prefix inputs.
+pi05::PrefixInputs BatchPrefix(const Batch& b, const pi05::Pi05Config& cfg, torch::Device device,
+                               bool future);
+
+// The correction module's forward from already reduced tokens c_t = reducer(H_t) [B, T', D]
+// (identical to FutureCorrectionImpl::forward after its reducer call; tested).
+correction::FutureOutput CorrectionFromReduced(correction::FutureCorrectionImpl& m,
+                                               const torch::Tensor& c_t,
+                                               const torch::Tensor& proprio,
+                                               const torch::Tensor& actions,
+                                               const torch::Tensor& action_mask,
+                                               const torch::Tensor& delta);
+
+// reducer(H) [N, T', D] (fp32, on `device`) of every frame of `episodes`, row
+// offsets[e] + t for frame t of episode e (offsets sized to the source, -1 when not cached).
+struct ReducedCache {
+  torch::Tensor tokens;
+  std::vector<std::int64_t> offsets;
+  torch::Tensor Rows(const std::vector<SampleAlignment>& samples, bool future,
+                     torch::Device device) const;
+};
+ReducedCache BuildReducedCache(pi05::Pi05ModelImpl& model, correction::FutureCorrectionImpl& corr,
+                               const BatchMaker& maker, const DemoSource& source,
+                               const std::vector<int>& episodes, int batch, torch::Device device,
+                               bool autocast, bool progress);
+
+}  // namespace foresight::train
+
+#endif  // FORESIGHT_POLICY_TRAIN_TORCH_HELPERS_H_

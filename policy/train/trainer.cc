@@ -1,0 +1,497 @@
+#include "policy/train/trainer.h"
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/paths.h"
+#include "core/progress.h"
+#include "core/rng.h"
+#include "policy/correction/correction.h"
+#include "policy/pi05/flow_matching.h"
+#include "policy/pi05/init.h"
+#include "policy/pi05/pi05_model.h"
+#include "policy/train/batch_queue.h"
+#include "policy/train/checkpoint.h"
+#include "policy/train/model_config_yaml.h"
+#include "policy/train/torch_helpers.h"
+
+namespace foresight::train {
+
+namespace fs = std::filesystem;
+
+std::unique_ptr<DemoSource> LoadTrainingDemos(const TrainConfig& cfg) {
+  auto files = FindDemoFiles(cfg.data.paths);
+  FS_CHECK(!files.empty(), cfg.source, ": no *_demo.hdf5 files under data.paths");
+  if (cfg.data.max_tasks > 0 && static_cast<int>(files.size()) > cfg.data.max_tasks)
+    files.resize(cfg.data.max_tasks);
+  return LoadHdf5Demos(files, cfg.data.max_episodes_per_task, cfg.data.load_threads);
+}
+
+bool PlotLossCurve(const std::string& csv, const std::string& png, const std::string& title) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    std::fprintf(stderr, "gnuplot not found: no %s (plot later: foresight train plot)\n",
+                 png.c_str());
+    return false;
+  }
+  const std::string script = png + ".gp";
+  {
+    std::ofstream gp(script);
+    gp << "set terminal pngcairo size 900,500\nset output '" << png << "'\n"
+       << "set datafile separator ','\nset key autotitle columnhead\nset logscale y\n"
+       << "set xlabel 'step'\nset ylabel 'loss'\nset grid\nset title '" << title << "'\n"
+       << "plot '" << csv << "' using 1:2 with lines lw 2 title 'loss'\n";
+  }
+  const int rc = std::system(("gnuplot '" + script + "' 2>/dev/null").c_str());
+  fs::remove(script);
+  if (rc != 0) {
+    // pngcairo may be missing in gnuplot-nox builds; the plain png terminal always exists.
+    std::ofstream gp(script);
+    gp << "set terminal png size 900,500\nset output '" << png << "'\n"
+       << "set datafile separator ','\nset logscale y\nset xlabel 'step'\nset ylabel 'loss'\n"
+       << "set grid\nset title '" << title << "'\n"
+       << "plot '" << csv << "' every ::1 using 1:2 with lines title 'loss'\n";
+    gp.close();
+    const int rc2 = std::system(("gnuplot '" + script + "'").c_str());
+    fs::remove(script);
+    if (rc2 != 0) return false;
+  }
+  return true;
+}
+
+namespace {
+
+bool IsCorrection(TrainMode m) {
+  return m == TrainMode::kCorrectionStage1 || m == TrainMode::kCorrectionStage2;
+}
+
+bool StartsWith(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
+
+double LearningRate(const OptimConfig& o, std::int64_t step, std::int64_t total) {
+  if (step < o.warmup_steps) return o.lr * static_cast<double>(step + 1) / o.warmup_steps;
+  const double span = std::max<std::int64_t>(1, total - o.warmup_steps);
+  const double p = std::min(1.0, static_cast<double>(step - o.warmup_steps) / span);
+  const double lo = o.lr * o.min_lr_ratio;
+  return lo + (o.lr - lo) * 0.5 * (1.0 + std::cos(M_PI * p));
+}
+
+weights::DType ExportDType(const std::string& s) {
+  if (s == "f16") return weights::DType::kF16;
+  if (s == "bf16") return weights::DType::kBF16;
+  return weights::DType::kF32;
+}
+
+class Trainer {
+ public:
+  Trainer(const TrainConfig& cfg, const DemoSource& source, const RunOptions& opts)
+      : cfg_(cfg), source_(source), opts_(opts), device_(PickDevice(cfg.device)) {
+    if (cfg_.torch_threads > 0) torch::set_num_threads(cfg_.torch_threads);
+    out_dir_ = opts.out_dir.empty() ? RepoPath("results/train/" + cfg.run) : opts.out_dir;
+    state_dir_ = opts.state_dir.empty() ? out_dir_ + "/state" : opts.state_dir;
+    export_dir_ = opts.export_dir.empty() ? out_dir_ + "/checkpoint" : opts.export_dir;
+    autocast_ = cfg_.bf16_autocast && device_.is_cuda();
+    BuildModels();
+    BuildData();
+    SelectTrainable();
+  }
+
+  RunSummary Run();
+
+ private:
+  void BuildModels();
+  void BuildData();
+  void SelectTrainable();
+  std::pair<torch::Tensor, torch::Tensor> Loss(const Batch& b, std::int64_t step);
+  void SaveState(std::int64_t step);
+  std::int64_t LoadState();
+  void Export(std::int64_t step);
+  void UpdateEma(std::int64_t step);
+
+  TrainConfig cfg_;
+  const DemoSource& source_;
+  RunOptions opts_;
+  torch::Device device_;
+  bool autocast_ = false;
+  std::string out_dir_, state_dir_, export_dir_;
+  pi05::Pi05Config mcfg_;
+  pi05::Pi05Model model_{nullptr};
+  correction::FutureCorrection corr_{nullptr};
+  preprocess::NormStatsSet stats_;
+  text::TokenizerConfig tokenizer_;
+  std::vector<int> train_episodes_;
+  std::unique_ptr<BatchMaker> maker_;
+  ReducedCache cache_;
+  bool use_cache_ = false;
+  std::vector<torch::Tensor> params_;
+  std::vector<torch::Tensor> ema_;
+  std::unique_ptr<torch::optim::AdamW> opt_;
+};
+
+void Trainer::BuildModels() {
+  mcfg_ = pi05::LoadPi05Config(RepoPath(cfg_.model_config));
+  if (cfg_.mode == TrainMode::kVlash) mcfg_.state_conditioning = true;
+  tokenizer_ = text::LoadTokenizerConfig(RepoPath(cfg_.tokenizer_config));
+  model_ = pi05::Pi05Model(mcfg_);
+  model_->InitParameters({cfg_.seed, true});
+  if (IsCorrection(cfg_.mode)) {
+    FS_CHECK(mcfg_.correction.enabled, cfg_.model_config,
+             ": correction training needs correction.enabled: true");
+    corr_ = correction::FutureCorrection(mcfg_.correction, mcfg_.vlm.width, mcfg_.expert.width,
+                                         mcfg_.action_dim, mcfg_.proprio_dim);
+    corr_->InitParameters(cfg_.seed, mcfg_.init_std, true);
+  }
+  if (!cfg_.init_from.empty()) {
+    CheckpointInfo info = ReadCheckpointInfo(cfg_.init_from);
+    LoadCheckpointWeights(info, mcfg_, *model_, corr_ ? corr_.get() : nullptr);
+    stats_ = info.norm_stats;  // later stages keep the first stage's normalisation
+    FS_CHECK(cfg_.mode != TrainMode::kCorrectionStage2 || info.has_correction, cfg_.init_from,
+             ": stage 2 needs a stage-1 checkpoint (with correction.safetensors)");
+  }
+  model_->to(device_);
+  if (corr_) corr_->to(device_);
+}
+
+void Trainer::BuildData() {
+  train_episodes_ = TrainEpisodes(source_, cfg_.data.held_out_episodes);
+  if (stats_.empty()) stats_ = ComputeDemoNormStats(source_, train_episodes_);
+  const bool stage2 = cfg_.mode == TrainMode::kCorrectionStage2;
+  std::int64_t frames = 0;
+  for (int e : train_episodes_) frames += source_.episode(e).length();
+  // Caching reducer(H) costs one VLM call per frame; on-the-fly costs two per sample.
+  use_cache_ = stage2 && cfg_.cache_hidden && 2 * cfg_.steps * cfg_.batch_size > frames;
+  maker_ = std::make_unique<BatchMaker>(source_, train_episodes_, cfg_, mcfg_, stats_, tokenizer_,
+                                        /*need_images=*/!use_cache_);
+}
+
+void Trainer::SelectTrainable() {
+  for (auto& p : model_->parameters()) p.set_requires_grad(false);
+  if (corr_)
+    for (auto& p : corr_->parameters()) p.set_requires_grad(false);
+  auto take = [&](torch::Tensor& p) {
+    p.set_requires_grad(true);
+    params_.push_back(p);
+  };
+  switch (cfg_.mode) {
+    case TrainMode::kBc:
+    case TrainMode::kVlash:
+      for (auto& p : model_->parameters()) take(p);
+      break;
+    case TrainMode::kCorrectionStage1:
+      for (auto& kv : model_->named_parameters()) {
+        const std::string& n = kv.key();
+        const bool vision = n.find(".vision_tower.") != std::string::npos;
+        const bool vlm = StartsWith(n, "paligemma_with_expert.paligemma.") && !vision;
+        if (vision || (vlm && !cfg_.train_vlm)) continue;
+        take(kv.value());
+      }
+      for (auto& kv : corr_->named_parameters())
+        if (StartsWith(kv.key(), "token_reducer.")) take(kv.value());
+      break;
+    case TrainMode::kCorrectionStage2:
+      for (auto& kv : corr_->named_parameters())
+        if (!StartsWith(kv.key(), "token_reducer.")) take(kv.value());
+      break;
+  }
+  FS_CHECK(!params_.empty(), "no trainable parameters");
+  torch::NoGradGuard ng;
+  for (auto& p : params_) ema_.push_back(p.detach().clone());
+  torch::optim::AdamWOptions o(cfg_.optim.lr);
+  o.betas({cfg_.optim.beta1, cfg_.optim.beta2}).eps(cfg_.optim.eps).weight_decay(cfg_.optim.weight_decay);
+  opt_ = std::make_unique<torch::optim::AdamW>(params_, o);
+}
+
+std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64_t step) {
+  const int64_t B = b.size, H = mcfg_.chunk_len, A = mcfg_.action_dim, P = mcfg_.proprio_dim;
+  const std::uint64_t s = static_cast<std::uint64_t>(step);
+  CudaBf16Autocast ac(autocast_);
+  if (cfg_.mode == TrainMode::kCorrectionStage2) {
+    const int64_t K = mcfg_.correction.max_prefix_len;
+    torch::Tensor proprio = ToTensor(b.state, {B, P}, device_);
+    torch::Tensor committed = ToTensor(b.committed, {B, K, A}, device_);
+    torch::Tensor cmask = ToBoolTensor(b.committed_mask, {B, K}, device_);
+    torch::Tensor delta = ToTensor(b.delta, {B}, device_);
+    correction::FutureOutput out;
+    torch::Tensor target;
+    if (use_cache_) {
+      torch::Tensor c_t = cache_.Rows(b.samples, false, device_);
+      target = cache_.Rows(b.samples, true, device_);
+      out = CorrectionFromReduced(*corr_, c_t, proprio, committed, cmask, delta);
+    } else {
+      torch::Tensor h_t, h_f;
+      {
+        torch::NoGradGuard ng;
+        h_t = model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, false)).hidden;
+        h_f = model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, true)).hidden;
+      }
+      target = corr_->Target(h_f);
+      out = corr_->forward(h_t, proprio, committed, cmask, delta);
+    }
+    torch::Tensor mu = out.mu.to(torch::kFloat32), lv = out.logvar.to(torch::kFloat32);
+    target = target.to(torch::kFloat32);
+    if (cfg_.confidence_loss == "nll") {
+      torch::Tensor l = correction::GaussianNll(mu, lv, target);
+      torch::Tensor pred = (mu - target).flatten(1).norm(2, 1).mean();
+      return {l, pred.detach()};
+    }
+    auto [total, pred] = correction::PaperConfidenceLoss(mu, lv, target, cfg_.confidence_lambda);
+    return {total, pred.detach()};
+  }
+  pi05::PrefixInputs in = BatchPrefix(b, mcfg_, device_, false);
+  torch::Tensor actions = ToTensor(b.actions, {B, H, A}, device_);
+  torch::Tensor mask = ToTensor(b.step_mask, {B, H}, device_);
+  Rng trng(SeedFor({cfg_.seed, s, 0xF10u}));
+  auto times = pi05::SampleFlowTimes(trng, static_cast<int>(B));
+  std::vector<float> tf(times.begin(), times.end());
+  torch::Tensor t = ToTensor(tf, {B}, device_);
+  torch::Tensor noise = pi05::SeededNormal(SeedFor({cfg_.seed, s, 0x401u}), {B, H, A}).to(device_);
+  pi05::SuffixConditioning cond;
+  if (mcfg_.state_conditioning) cond.state = ToTensor(b.state, {B, P}, device_);
+  if (cfg_.mode == TrainMode::kCorrectionStage1) {
+    torch::Tensor h_f;
+    {
+      torch::NoGradGuard ng;
+      h_f = model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, true)).hidden;
+    }
+    cond.future = corr_->token_reducer->forward(h_f);
+  }
+  torch::Tensor loss = model_->FlowMatchingLoss(in, actions, noise, t, cond, mask);
+  return {loss.to(torch::kFloat32), torch::Tensor()};
+}
+
+void Trainer::UpdateEma(std::int64_t step) {
+  if (cfg_.optim.ema_decay <= 0) return;
+  // Warm-up of the decay so early exports are not dominated by the random init.
+  const double d = std::min(cfg_.optim.ema_decay, (1.0 + step) / (10.0 + step));
+  torch::NoGradGuard ng;
+  for (size_t i = 0; i < params_.size(); ++i) ema_[i].mul_(d).add_(params_[i].detach(), 1.0 - d);
+}
+
+void Trainer::SaveState(std::int64_t step) {
+  fs::create_directories(state_dir_);
+  torch::serialize::OutputArchive ar;
+  torch::serialize::OutputArchive m;
+  model_->save(m);
+  ar.write("model", m);
+  if (corr_) {
+    torch::serialize::OutputArchive c;
+    corr_->save(c);
+    ar.write("correction", c);
+  }
+  torch::serialize::OutputArchive o;
+  opt_->save(o);
+  ar.write("optimizer", o);
+  for (size_t i = 0; i < ema_.size(); ++i) ar.write("ema." + std::to_string(i), ema_[i]);
+  ar.write("step", torch::tensor(static_cast<int64_t>(step)));
+  const std::string path = state_dir_ + "/state.pt";
+  ar.save_to(path + ".tmp");
+  fs::rename(path + ".tmp", path);
+  std::ofstream meta(state_dir_ + "/state.yaml");
+  meta << "step: " << step << "\nmode: " << TrainModeName(cfg_.mode) << "\n"
+       << "config: |\n";
+  std::istringstream ys(TrainConfigToYaml(cfg_));
+  for (std::string line; std::getline(ys, line);) meta << "  " << line << "\n";
+}
+
+std::int64_t Trainer::LoadState() {
+  const std::string path = state_dir_ + "/state.pt";
+  if (!opts_.resume || !fs::exists(path)) return 0;
+  torch::serialize::InputArchive ar;
+  ar.load_from(path, device_);
+  torch::serialize::InputArchive m;
+  ar.read("model", m);
+  model_->load(m);
+  if (corr_) {
+    torch::serialize::InputArchive c;
+    ar.read("correction", c);
+    corr_->load(c);
+  }
+  torch::serialize::InputArchive o;
+  ar.read("optimizer", o);
+  opt_->load(o);
+  torch::NoGradGuard ng;
+  for (size_t i = 0; i < ema_.size(); ++i) {
+    torch::Tensor e;
+    ar.read("ema." + std::to_string(i), e);
+    FS_CHECK(e.sizes() == ema_[i].sizes(), path, ": EMA tensor ", i, " has the wrong shape");
+    ema_[i].copy_(e);
+  }
+  torch::Tensor st;
+  ar.read("step", st);
+  const std::int64_t step = st.item<int64_t>();
+  FS_CHECK(step >= 0 && step <= cfg_.steps, path, ": saved step ", step, " outside 0..",
+           cfg_.steps);
+  return step;
+}
+
+void Trainer::Export(std::int64_t step) {
+  torch::NoGradGuard ng;
+  std::vector<torch::Tensor> saved;
+  const bool ema = cfg_.optim.ema_decay > 0;
+  if (ema) {
+    for (size_t i = 0; i < params_.size(); ++i) {
+      saved.push_back(params_[i].detach().clone());
+      params_[i].copy_(ema_[i]);
+    }
+  }
+  std::map<std::string, std::string> md;
+  md["foresight.train_config"] = TrainConfigToYaml(cfg_);
+  md["foresight.tokenizer_config"] = cfg_.tokenizer_config;
+  md["foresight.data_hash"] = source_.Fingerprint();
+  md["foresight.steps"] = std::to_string(step);
+  md["foresight.mode"] = TrainModeName(cfg_.mode);
+  md["foresight.git_revision"] = GitRevision();
+  md["foresight.command"] = opts_.command_line;
+  md["foresight.weights"] = ema ? "ema" : "raw";
+  md["foresight.init_from"] = cfg_.init_from;
+  model_->to(torch::kCPU);
+  if (corr_) corr_->to(torch::kCPU);
+  ExportCheckpoint(export_dir_, *model_, corr_ ? corr_.get() : nullptr, mcfg_, stats_, md,
+                   ExportDType(cfg_.export_dtype));
+  model_->to(device_);
+  if (corr_) corr_->to(device_);
+  if (ema)
+    for (size_t i = 0; i < params_.size(); ++i) params_[i].copy_(saved[i]);
+}
+
+// Keeps the CSV rows of steps before `step` (a resumed run rewrites what the killed one logged
+// after its last checkpoint).
+void TrimCsv(const std::string& path, std::int64_t step) {
+  std::ifstream in(path);
+  if (!in.good()) return;
+  std::vector<std::string> keep;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (keep.empty()) {
+      keep.push_back(line);
+      continue;
+    }
+    if (std::atoll(line.c_str()) <= step) keep.push_back(line);
+  }
+  in.close();
+  std::ofstream out(path, std::ios::trunc);
+  for (const auto& l : keep) out << l << "\n";
+}
+
+RunSummary Trainer::Run() {
+  RunSummary sum;
+  sum.export_dir = export_dir_;
+  fs::create_directories(out_dir_);
+  const std::int64_t start = LoadState();
+  sum.start_step = start;
+  const std::string csv = out_dir_ + "/log.csv";
+  if (start == 0) {
+    std::ofstream(csv, std::ios::trunc) << "step,loss,lr,grad_norm,samples_per_s,aux\n";
+  } else {
+    TrimCsv(csv, start);
+  }
+  if (start >= cfg_.steps) {
+    sum.end_step = start;
+    sum.finished = fs::exists(export_dir_ + "/model.safetensors");
+    if (!sum.finished) Export(start);
+    sum.finished = true;
+    return sum;
+  }
+  if (use_cache_) {
+    std::fprintf(stderr, "caching reducer(H) of %zu training episodes\n", train_episodes_.size());
+    cache_ = BuildReducedCache(*model_, *corr_, *maker_, source_, train_episodes_, 64, device_,
+                               autocast_, opts_.progress);
+  }
+  model_->train();
+  if (corr_) corr_->train();
+  std::ofstream log(csv, std::ios::app);
+  log << std::setprecision(8);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed_s = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
+  std::unique_ptr<Progress> bar;
+  if (opts_.progress)
+    bar = std::make_unique<Progress>(StrCat("train ", TrainModeName(cfg_.mode)), cfg_.steps, start);
+  BatchQueue queue(*maker_, start, cfg_.steps, cfg_.workers, cfg_.prefetch_batches);
+  double win_loss = 0, win_aux = 0, win_gn = 0;
+  int win_n = 0;
+  bool first_window = true;
+  auto win_t0 = std::chrono::steady_clock::now();
+  std::int64_t step = start;
+  for (; step < cfg_.steps; ++step) {
+    if (opts_.stop_at_step > 0 && step >= opts_.stop_at_step) break;
+    if (opts_.max_minutes > 0 && elapsed_s() > opts_.max_minutes * 60.0) break;
+    Batch b = queue.Next();
+    FS_CHECK(b.step == step, "batch order broken: got ", b.step, " for step ", step);
+    const double lr = LearningRate(cfg_.optim, step, cfg_.steps);
+    for (auto& g : opt_->param_groups())
+      static_cast<torch::optim::AdamWOptions&>(g.options()).lr(lr);
+    opt_->zero_grad();
+    auto [loss, aux] = Loss(b, step);
+    loss.backward();
+    const double lv = loss.item<double>();
+    FS_CHECK(std::isfinite(lv), "loss is ", lv, " at step ", step, " (run ", cfg_.run, ")");
+    double gn;
+    if (cfg_.optim.grad_clip_norm > 0) {
+      gn = torch::nn::utils::clip_grad_norm_(params_, cfg_.optim.grad_clip_norm);
+    } else {
+      gn = torch::nn::utils::clip_grad_norm_(params_, 1e30);
+    }
+    opt_->step();
+    UpdateEma(step);
+    win_loss += lv;
+    win_aux += aux.defined() ? aux.item<double>() : 0.0;
+    win_gn += gn;
+    ++win_n;
+    const bool last = step + 1 == cfg_.steps;
+    if ((step + 1) % cfg_.log_every == 0 || last) {
+      const double dt =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - win_t0).count();
+      const double sps = win_n * cfg_.batch_size / std::max(dt, 1e-9);
+      log << step + 1 << "," << win_loss / win_n << "," << lr << "," << win_gn / win_n << ","
+          << sps << "," << win_aux / win_n << "\n";
+      log.flush();
+      if (first_window) sum.first_loss = win_loss / win_n;
+      first_window = false;
+      sum.last_loss = win_loss / win_n;
+      sum.samples_per_s = sps;
+      win_loss = win_aux = win_gn = 0;
+      win_n = 0;
+      win_t0 = std::chrono::steady_clock::now();
+    }
+    if (bar) {
+      char status[96];
+      std::snprintf(status, sizeof(status), "loss %.4f  %.0f samples/s", lv, sum.samples_per_s);
+      bar->Advance(1, status);
+    }
+    if ((step + 1) % cfg_.checkpoint_every == 0 && !last) SaveState(step + 1);
+  }
+  if (bar) bar->Finish();
+  sum.end_step = step;
+  SaveState(step);
+  if (step == cfg_.steps) {
+    Export(step);
+    sum.finished = true;
+    PlotLossCurve(csv, out_dir_ + "/loss.png", StrCat(cfg_.run, " (", TrainModeName(cfg_.mode), ")"));
+  } else {
+    std::fprintf(stderr, "stopped at step %lld of %lld; continue with --resume\n",
+                 static_cast<long long>(step), static_cast<long long>(cfg_.steps));
+  }
+  return sum;
+}
+
+}  // namespace
+
+RunSummary Train(const TrainConfig& cfg, const DemoSource& source, const RunOptions& opts) {
+  Trainer t(cfg, source, opts);
+  return t.Run();
+}
+
+RunSummary Train(const TrainConfig& cfg, const RunOptions& opts) {
+  auto source = LoadTrainingDemos(cfg);
+  return Train(cfg, *source, opts);
+}
+
+}  // namespace foresight::train

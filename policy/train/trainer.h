@@ -1,0 +1,52 @@
+// The training loop: BC, VLASH and the two correction stages (libtorch; CPU and CUDA).
+//
+// Deterministic: batch `s` (samples, augmentation) and its flow noise/times depend only on the
+// seed and s, so the resumable state is the model, the EMA, the optimiser and the step. On CPU a
+// resumed run ends bit for bit where an uninterrupted one does (tested).
+#ifndef FORESIGHT_POLICY_TRAIN_TRAINER_H_
+#define FORESIGHT_POLICY_TRAIN_TRAINER_H_
+
+#include <cstdint>
+#include <string>
+
+#include "policy/train/demo_source.h"
+#include "policy/train/train_config.h"
+
+namespace foresight::train {
+
+struct RunOptions {
+  bool resume = false;        // continue from <state_dir>/state.pt when present
+  double max_minutes = 0;     // > 0: checkpoint and return after this much wall time
+  std::int64_t stop_at_step = 0;  // > 0: checkpoint and return before this step (tests)
+  std::string out_dir;        // default results/train/<run>; log.csv, loss.png
+  std::string state_dir;      // default <out_dir>/state: resumable state
+  std::string export_dir;     // default <out_dir>/checkpoint: the exported checkpoint
+  std::string command_line;   // provenance
+  bool progress = true;       // progress bar on stderr
+};
+
+struct RunSummary {
+  std::int64_t start_step = 0;
+  std::int64_t end_step = 0;   // steps done when returning
+  bool finished = false;       // end_step == steps and the checkpoint was exported
+  double last_loss = 0;        // mean loss of the last logged window
+  double first_loss = 0;       // mean loss of the first logged window of this call
+  double samples_per_s = 0;
+  std::string export_dir;
+};
+
+// Reads the demonstrations named by cfg.data and trains.
+RunSummary Train(const TrainConfig& cfg, const RunOptions& opts);
+// Trains on an explicit source (tests, fixtures).
+RunSummary Train(const TrainConfig& cfg, const DemoSource& source, const RunOptions& opts);
+
+// Loads cfg.data's demos (FindDemoFiles + LoadHdf5Demos, honouring max_tasks).
+std::unique_ptr<DemoSource> LoadTrainingDemos(const TrainConfig& cfg);
+
+// Writes <png> from a log.csv with gnuplot (loss, log scale, vs step); returns false (and says
+// why on stderr) when gnuplot is missing or fails.
+bool PlotLossCurve(const std::string& csv, const std::string& png, const std::string& title);
+
+}  // namespace foresight::train
+
+#endif  // FORESIGHT_POLICY_TRAIN_TRAINER_H_

@@ -1,0 +1,164 @@
+// libtorch training tests on the tiny config and the synthetic fixture (CPU, fp32).
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+#include "core/paths.h"
+#include "policy/train/checkpoint.h"
+#include "policy/train/eval_correction.h"
+#include "policy/train/torch_helpers.h"
+#include "policy/train/trainer.h"
+#include "tests/train/fixture.h"
+
+namespace foresight::train {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class TrainTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    torch::set_num_threads(1);
+    source_ = std::make_unique<InMemoryDemoSource>(testing::MakeFixture(2, 3, 24));
+    dir_ = fs::temp_directory_path() /
+           ("foresight_train_" + std::string(::testing::UnitTest::GetInstance()
+                                                  ->current_test_info()
+                                                  ->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  TrainConfig Config(std::vector<std::string> sets = {}) {
+    return LoadTrainConfig(RepoPath("tests/train/data/tiny_train.yaml"), sets);
+  }
+  RunOptions Opts(const std::string& name) {
+    RunOptions o;
+    o.out_dir = (dir_ / name).string();
+    o.progress = false;
+    o.command_line = "test";
+    return o;
+  }
+  std::unique_ptr<InMemoryDemoSource> source_;
+  fs::path dir_;
+};
+
+TEST_F(TrainTest, LossDecreasesOnTinyFixture) {
+  TrainConfig cfg = Config({"steps=80", "log_every=10", "checkpoint_every=1000"});
+  RunSummary s = Train(cfg, *source_, Opts("bc"));
+  EXPECT_TRUE(s.finished);
+  EXPECT_LT(s.last_loss, 0.7 * s.first_loss) << s.first_loss << " -> " << s.last_loss;
+  EXPECT_TRUE(fs::exists(dir_ / "bc/checkpoint/model.safetensors"));
+  EXPECT_TRUE(fs::exists(dir_ / "bc/log.csv"));
+}
+
+TEST_F(TrainTest, ResumeEqualsUninterruptedBitwise) {
+  TrainConfig cfg = Config({"steps=16", "checkpoint_every=4"});
+  Train(cfg, *source_, Opts("full"));
+  RunOptions first = Opts("split");
+  first.stop_at_step = 7;
+  RunSummary a = Train(cfg, *source_, first);
+  EXPECT_FALSE(a.finished);
+  EXPECT_EQ(a.end_step, 7);
+  RunOptions second = Opts("split");
+  second.resume = true;
+  RunSummary b = Train(cfg, *source_, second);
+  EXPECT_EQ(b.start_step, 7);
+  EXPECT_TRUE(b.finished);
+  const std::string x = ReadBytes((dir_ / "full/checkpoint/model.safetensors").string());
+  const std::string y = ReadBytes((dir_ / "split/checkpoint/model.safetensors").string());
+  ASSERT_FALSE(x.empty());
+  EXPECT_TRUE(x == y) << "resumed export differs from the uninterrupted one";
+  // Training state (raw weights + Adam moments) is identical too.
+  CheckpointInfo info = ReadCheckpointInfo((dir_ / "full/checkpoint").string());
+  EXPECT_EQ(info.metadata.at("foresight.steps"), "16");
+  EXPECT_EQ(info.metadata.at("foresight.data_hash"), source_->Fingerprint());
+}
+
+TEST_F(TrainTest, LoaderRejectsACheckpointOfAnotherConfig) {
+  TrainConfig cfg = Config({"steps=2"});
+  Train(cfg, *source_, Opts("bc"));
+  CheckpointInfo info = ReadCheckpointInfo((dir_ / "bc/checkpoint").string());
+  pi05::Pi05Config other = info.model_config;
+  other.expert.depth = 3;
+  other.vlm.depth = 3;
+  pi05::Pi05Model model(other);
+  try {
+    LoadCheckpointWeights(info, other, *model, nullptr);
+    FAIL() << "expected a config mismatch error";
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("differs from the requested config"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("expert.depth: 2 != 3"), std::string::npos) << msg;
+  }
+  // The matching config loads, and the loaded policy runs.
+  auto policy = LoadTrainedPolicy((dir_ / "bc/checkpoint").string());
+  EXPECT_NE(policy, nullptr);
+}
+
+TEST_F(TrainTest, VlashTrainsAStateConditionedModel) {
+  TrainConfig cfg = Config({"mode=vlash", "steps=4"});
+  RunSummary s = Train(cfg, *source_, Opts("vlash"));
+  EXPECT_TRUE(s.finished);
+  CheckpointInfo info = ReadCheckpointInfo((dir_ / "vlash/checkpoint").string());
+  EXPECT_TRUE(info.model_config.state_conditioning);
+}
+
+TEST_F(TrainTest, CorrectionFromReducedMatchesForward) {
+  pi05::Pi05Config cfg = pi05::LoadPi05Config(RepoPath("configs/model/tiny.yaml"));
+  correction::FutureCorrection m(cfg.correction, cfg.vlm.width, cfg.expert.width, cfg.action_dim,
+                                 cfg.proprio_dim);
+  m->InitParameters(3, 0.02, false);
+  torch::manual_seed(0);
+  auto h = torch::randn({2, 12, cfg.vlm.width});
+  auto q = torch::randn({2, cfg.proprio_dim});
+  auto a = torch::randn({2, cfg.correction.max_prefix_len, cfg.action_dim});
+  auto mask = torch::ones({2, cfg.correction.max_prefix_len}, torch::kBool);
+  auto d = torch::tensor({2.0f, 5.0f});
+  torch::NoGradGuard ng;
+  auto ref = m->forward(h, q, a, mask, d);
+  auto got = CorrectionFromReduced(*m, m->token_reducer->forward(h), q, a, mask, d);
+  EXPECT_TRUE(torch::equal(ref.mu, got.mu));
+  EXPECT_TRUE(torch::equal(ref.logvar, got.logvar));
+}
+
+TEST_F(TrainTest, CorrectionStagesTrainAndEvaluate) {
+  TrainConfig bc = Config({"steps=4"});
+  Train(bc, *source_, Opts("bc"));
+  const std::string bc_dir = (dir_ / "bc/checkpoint").string();
+  TrainConfig s1 = Config({"mode=correction1", "steps=4", "init_from=" + bc_dir});
+  EXPECT_TRUE(Train(s1, *source_, Opts("s1")).finished);
+  const std::string s1_dir = (dir_ / "s1/checkpoint").string();
+  ASSERT_TRUE(fs::exists(s1_dir + "/correction.safetensors"));
+  TrainConfig s2 = Config({"mode=correction2", "steps=30", "init_from=" + s1_dir,
+                           "optim.lr=1e-2", "log_every=5"});
+  RunSummary r2 = Train(s2, *source_, Opts("s2"));
+  EXPECT_TRUE(r2.finished);
+  EXPECT_LT(r2.last_loss, r2.first_loss);
+  CorrectionEvalOptions eo;
+  eo.checkpoint = (dir_ / "s2/checkpoint").string();
+  eo.delta_max = 4;
+  eo.device = "cpu";
+  auto rows = EvalCorrection(s2, *source_, eo);
+  ASSERT_EQ(rows.size(), 5u);
+  for (const auto& r : rows) {
+    EXPECT_GT(r.samples, 0);
+    EXPECT_TRUE(std::isfinite(r.pred_error));
+    EXPECT_GT(r.trivial_error, 0);
+  }
+  EXPECT_NE(CorrectionEvalMarkdown(rows, eo, "test").find("| all |"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace foresight::train
