@@ -1,20 +1,20 @@
-# CPU check that the pipeline learns: BC of the small pi0.5 on one task
+# CPU check that the pipeline learns: BC of a reduced small pi0.5 (cpu_model.yaml) on one task
 # (libero_spatial/00_between_plate_ramekin, 20 demos: `foresight demos --task libero_spatial/0
-# --per-task 20`), fp32, about 20 minutes on the 2-core dev machine. Loss curve:
+# --per-task 20`), fp32, about 15 minutes on the 2-core dev machine (shared; ~4 s/step). Loss curve:
 # results/train/cpu_single_task/loss.png.
 run: cpu_single_task
 mode: bc
-model_config: configs/model/small.yaml
+model_config: configs/train/cpu_model.yaml
 tokenizer_config: configs/tokenizer/small.yaml
-steps: 1200
+steps: 200
 batch_size: 8
 seed: 42
 workers: 1
 prefetch_batches: 4
 torch_threads: 2
 device: cpu
-log_every: 20
-checkpoint_every: 200
+log_every: 10
+checkpoint_every: 50
 export_dtype: f16
 data:
   paths: [data/libero_spatial]
@@ -26,6 +26,6 @@ augment:
   max_shift_px: 8
 optim:
   lr: 5.0e-4
-  warmup_steps: 100
+  warmup_steps: 20
   min_lr_ratio: 0.1
   ema_decay: 0.995

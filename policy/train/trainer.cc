@@ -407,9 +407,9 @@ RunSummary Trainer::Run() {
   if (corr_) corr_->train();
   std::ofstream log(csv, std::ios::app);
   log << std::setprecision(8);
-  const auto t0 = std::chrono::steady_clock::now();
   auto elapsed_s = [&] {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - opts_.started)
+        .count();
   };
   std::unique_ptr<Progress> bar;
   if (opts_.progress)

@@ -6,7 +6,9 @@
 #ifndef FORESIGHT_POLICY_TRAIN_TRAINER_H_
 #define FORESIGHT_POLICY_TRAIN_TRAINER_H_
 
+#include <chrono>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "policy/train/demo_source.h"
@@ -17,6 +19,8 @@ namespace foresight::train {
 struct RunOptions {
   bool resume = false;        // continue from <state_dir>/state.pt when present
   double max_minutes = 0;     // > 0: checkpoint and return after this much wall time
+  // max_minutes counts from here (construction, i.e. before the demos are loaded).
+  std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   std::int64_t stop_at_step = 0;  // > 0: checkpoint and return before this step (tests)
   std::string out_dir;        // default results/train/<run>; log.csv, loss.png
   std::string state_dir;      // default <out_dir>/state: resumable state

@@ -31,8 +31,8 @@ build() {
 
 demos() {
   # The demo generator resumes per task; run it until every task file is complete.
-  nproc
-  "$FS" demos --jobs 16 --out "$DATA" 2>&1 | tail -5
+  local m; m=$(left_min)
+  timeout --signal=INT "$(( m * 60 ))" "$FS" demos --jobs 16 --out "$DATA" 2>&1 | tail -5
 }
 
 demos_done() { [ "$(find "$DATA" -name '*_demo.hdf5' 2>/dev/null | wc -l)" -ge 40 ]; }
