@@ -46,7 +46,7 @@ bool PlotLossCurve(const std::string& csv, const std::string& png, const std::st
     std::ofstream gp(script);
     gp << "set terminal pngcairo size 900,500\nset output '" << png << "'\n"
        << "set datafile separator ','\nset key autotitle columnhead\nset logscale y\n"
-       << "set xlabel 'step'\nset ylabel 'loss'\nset grid\nset title '" << title << "'\n"
+       << "set xlabel 'step'\nset ylabel 'loss'\nset grid\nset title '" << title << "' noenhanced\n"
        << "plot '" << csv << "' using 1:2 with lines lw 2 title 'loss'\n";
   }
   const int rc = std::system(("gnuplot '" + script + "' 2>/dev/null").c_str());
@@ -56,7 +56,7 @@ bool PlotLossCurve(const std::string& csv, const std::string& png, const std::st
     std::ofstream gp(script);
     gp << "set terminal png size 900,500\nset output '" << png << "'\n"
        << "set datafile separator ','\nset logscale y\nset xlabel 'step'\nset ylabel 'loss'\n"
-       << "set grid\nset title '" << title << "'\n"
+       << "set grid\nset title '" << title << "' noenhanced\n"
        << "plot '" << csv << "' every ::1 using 1:2 with lines title 'loss'\n";
     gp.close();
     const int rc2 = std::system(("gnuplot '" + script + "'").c_str());
