@@ -1,0 +1,58 @@
+// `foresight demos`: scripted-expert demonstrations in LIBERO's HDF5 layout, one file per task
+// (data/<suite>/<task_stem>_demo.hdf5), resumable and in parallel. See
+// sim/demos/demo_generator.h for the resume rule and sim/demos/demo_file.h for the layout.
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <thread>
+
+#include "app/command.h"
+#include "core/error.h"
+#include "sim/demos/demo_generator.h"
+#include "sim/tasks/task_registry.h"
+
+namespace foresight::app {
+namespace {
+
+void AddDemosCommand(CLI::App& root) {
+  auto suite = std::make_shared<std::string>();
+  auto task = std::make_shared<std::string>();
+  auto opts = std::make_shared<sim::DemoGenOptions>();
+  opts->jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  CLI::App* cmd = root.add_subcommand(
+      "demos", "Write expert demonstrations (LIBERO HDF5 layout) from training init states");
+  cmd->add_option("--suite", *suite, "only this suite");
+  cmd->add_option("--task", *task, "only this task (index within --suite, or <suite>/<index>)");
+  cmd->add_option("--per-task", opts->per_task, "successful demos per task")
+      ->capture_default_str();
+  cmd->add_option("--size", opts->image_size, "image size, px (128 as LIBERO; 224 available)")
+      ->capture_default_str();
+  cmd->add_option("--out", opts->out_dir, "output directory")->capture_default_str();
+  cmd->add_option("--jobs", opts->jobs, "tasks in parallel")->capture_default_str();
+  cmd->callback([=] {
+    std::vector<const sim::TaskSpec*> tasks;
+    if (!task->empty()) {
+      const std::string key = (!suite->empty() && task->find('/') == std::string::npos)
+                                  ? *suite + "/" + *task
+                                  : *task;
+      tasks.push_back(&sim::FindTask(key));
+    } else {
+      for (const auto& t : sim::AllTasks()) {
+        if (suite->empty() || t.suite == *suite) tasks.push_back(&t);
+      }
+    }
+    FS_CHECK(!tasks.empty(), "no tasks in suite '", *suite, "'");
+    const sim::DemoGenReport r = sim::GenerateDemos(tasks, *opts);
+    std::printf("demos: %d/%zu task files complete, %d demos recorded in %d attempts this run\n",
+                r.tasks_done, tasks.size(), r.demos_written, r.attempts);
+    for (const auto& id : r.incomplete) std::printf("  incomplete: %s\n", id.c_str());
+    FS_CHECK(r.incomplete.empty(), r.incomplete.size(),
+             " task(s) incomplete (rerun to resume; see above)");
+  });
+}
+
+}  // namespace
+
+FORESIGHT_REGISTER_COMMAND(AddDemosCommand);
+
+}  // namespace foresight::app

@@ -1,0 +1,14 @@
+foresight_add_test(demo_file_test
+  SOURCES demo_file_test.cc
+  LIBS foresight_demos)
+foresight_add_test(expert_determinism_test
+  SOURCES expert_determinism_test.cc
+  LIBS foresight_expert)
+foresight_add_test(demo_resume_test
+  SOURCES demo_resume_test.cc
+  LIBS foresight_demos
+  LABELS slow)
+foresight_add_test(expert_solves_test
+  SOURCES expert_solves_test.cc
+  LIBS foresight_expert
+  LABELS slow)
