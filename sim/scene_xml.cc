@@ -181,7 +181,7 @@ std::string ComposeSceneXml(const SceneXmlOptions& options,
   os << "<mujoco model=\"foresight_" << ArenaName(options.arena) << "\">\n"
      << "  <compiler autolimits=\"true\" angle=\"radian\"/>\n"
      << "  <option timestep=\"0.002\" integrator=\"" << options.integrator << "\"/>\n"
-     << "  <size njmax=\"2000\" nconmax=\"500\" nstack=\"1000000\"/>\n"
+     << "  <size njmax=\"4000\" nconmax=\"1000\" nstack=\"1000000\"/>\n"
      << "  <visual>\n"
      << "    <global offwidth=\"" << options.offscreen_width << "\" offheight=\""
      << options.offscreen_height << "\"/>\n"
