@@ -161,7 +161,8 @@ void Eval(const std::string& suite, const std::string& task, int inits, int jobs
         << "Command: `foresight expert eval --inits " << inits << " --jobs " << jobs
         << (suite.empty() ? "" : " --suite " + suite) << (task.empty() ? "" : " --task " + task)
         << " --write " << write_path << "` (git " << GitRevision() << ", " << wall_s
-        << " s wall).\n\n"
+        << " s wall on a " << std::thread::hardware_concurrency()
+        << "-core CPU machine shared with other jobs; physics only, no rendering).\n\n"
         << table.str() << summary.str();
   }
 }
@@ -192,7 +193,7 @@ void Run(const std::string& key, int init, bool verbose) {
       last = expert.phase();
       const mjData* d = episode.env().data();
       const int gs = scene->model()->robot().grip_site;
-      std::printf("step %3d  %-28s grip (%.3f %.3f %.3f)\n", episode.policy_steps(), last.c_str(),
+      std::printf("step %3d  %-28s yaw %.2f grip (%.3f %.3f %.3f)\n", episode.policy_steps(), last.c_str(), sim::HandYawOf(d->site_xmat + 9 * gs),
                   d->site_xpos[3 * gs], d->site_xpos[3 * gs + 1], d->site_xpos[3 * gs + 2]);
     }
     episode.Step(a);
@@ -206,6 +207,22 @@ void Run(const std::string& key, int init, bool verbose) {
                 static_cast<int>(values[i]));
   }
   std::printf("\n");
+  if (verbose) {
+    const mjData* d = episode.env().data();
+    for (const auto& atom : scene->goal().atoms()) {
+      for (const auto& arg : atom.args) {
+        if (sim::IsRegionName(arg)) {
+          const int s = scene->index().Region(arg).site_id;
+          std::printf("  %-40s site (%.3f %.3f %.3f)\n", arg.c_str(), d->site_xpos[3 * s],
+                      d->site_xpos[3 * s + 1], d->site_xpos[3 * s + 2]);
+        } else {
+          const int b = scene->index().Entity(arg).body_id;
+          std::printf("  %-40s body (%.3f %.3f %.3f)\n", arg.c_str(), d->xpos[3 * b],
+                      d->xpos[3 * b + 1], d->xpos[3 * b + 2]);
+        }
+      }
+    }
+  }
 }
 
 void AddExpertCommand(CLI::App& root) {

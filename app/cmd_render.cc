@@ -163,7 +163,7 @@ void RenderVideo(const std::string& key, int init, const std::string& actions_pa
       char cmd[1024];
       std::snprintf(cmd, sizeof(cmd),
                     "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s %dx%d -r 20 -i - "
-                    "-vf pad=ceil(iw/2)*2:ceil(ih/2)*2 -c:v libx264 -pix_fmt yuv420p -crf 23 "
+                    "-vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -pix_fmt yuv420p -crf 23 "
                     "'%s'",
                     w, h, out.c_str());
       pipe = popen(cmd, "w");

@@ -113,11 +113,13 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
   std::atomic<int> budget{options.stop_after_attempts};
   std::atomic<size_t> next{0};
   Progress progress("demos", static_cast<std::int64_t>(tasks.size()) * options.per_task);
+  std::vector<std::string> errors;
   auto worker = [&] {
     for (;;) {
       const size_t k = next.fetch_add(1);
       if (k >= tasks.size()) return;
       const TaskSpec& task = *tasks[k];
+      try {
       const std::string final_path = DemoFilePath(task, options.out_dir);
       if (fs::exists(final_path)) {
         std::lock_guard<std::mutex> lock(mu);
@@ -182,6 +184,11 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
       fs::remove_all(parts);
       std::lock_guard<std::mutex> lock(mu);
       ++report.tasks_done;
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(mu);
+        errors.push_back(task.id + ": " + e.what());
+        report.incomplete.push_back(task.id);
+      }
     }
   };
   std::vector<std::thread> threads;
@@ -190,6 +197,7 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
   }
   for (auto& t : threads) t.join();
   progress.Finish();
+  for (const auto& e : errors) std::fprintf(stderr, "demos: %s\n", e.c_str());
   return report;
 }
 

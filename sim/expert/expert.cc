@@ -69,7 +69,7 @@ GraspSpec GraspFor(const std::string& category) {
       {"bbq_sauce", {{0, 0, 0.08}, M_PI / 2, false, 0}},
       {"wine_bottle", {{0, 0, 0.134}, 0, true, 0}},
       {"black_book", {{0, 0, 0.10}, M_PI / 2, false, 0}},
-      {"akita_black_bowl", {{0, 0, 0.040}, 0, true, 0.049}},
+      {"akita_black_bowl", {{0, 0, 0.036}, 0, true, 0.047}},
       {"glazed_rim_porcelain_ramekin", {{0, 0, 0.032}, 0, true, 0.042}},
       {"porcelain_mug", {{-0.045, 0, 0.08}, M_PI / 2, false, 0}},
       {"white_yellow_mug", {{-0.051, 0, 0.08}, M_PI / 2, false, 0}},
@@ -139,7 +139,7 @@ Action ScriptedExpert::Act(const mjData* d) {
     const Vector3d target = s.target(d);
     const double yaw = s.yaw ? s.yaw(d) : last_yaw_;
     const bool reached = (target - Grip(d)).norm() < s.tol_m &&
-                         std::abs(WrapPi(yaw - HandYaw(d))) < options_.yaw_tol_rad + 0.1;
+                         std::abs(WrapHalf(yaw - HandYaw(d))) < options_.yaw_tol_rad;
     bool end = false;
     if (segment_steps_ >= s.max_steps) {
       end = true;
@@ -151,23 +151,29 @@ Action ScriptedExpert::Act(const mjData* d) {
     last_yaw_ = yaw;
     ++segment_;
     segment_steps_ = 0;
+    if (!(s.precise && segment_ < segments_.size() && segments_[segment_].precise)) {
+      integral_.setZero();
+    }
   }
   Action a{0, 0, 0, 0, 0, 0, -1};
   if (finished()) return a;
   const ExpertSegment& s = segments_[segment_];
-  const Vector3d target = s.target(d);
+  Vector3d target = s.target(d);
+  if (s.precise) {
+    Vector3d e = target - Grip(d);
+    e[2] = 0;
+    integral_ += 0.3 * e;
+    const double n = integral_.norm();
+    if (n > 0.02) integral_ *= 0.02 / n;
+    target += integral_;
+  }
   const double yaw = s.yaw ? s.yaw(d) : last_yaw_;
   const Vector3d tilt = s.tilt ? s.tilt(d) : Vector3d::Zero();
   Matrix3d rot;
   const mjtNum* xm = d->site_xmat + 9 * grip_site_;
   rot << xm[0], xm[1], xm[2], xm[3], xm[4], xm[5], xm[6], xm[7], xm[8];
   // Of the two equivalent yaws (the gripper is symmetric) take the one nearer the hand's.
-  double y = yaw;
-  if (WrapPi(y + M_PI - HandYaw(d)) * WrapPi(y + M_PI - HandYaw(d)) <
-      WrapPi(y - HandYaw(d)) * WrapPi(y - HandYaw(d))) {
-    // Only flip when the flipped yaw stays inside joint 7's comfortable range.
-    if (std::abs(WrapPi(y + M_PI)) < 2.0) y = WrapPi(y + M_PI);
-  }
+  const double y = HandYaw(d) + WrapHalf(yaw - HandYaw(d));
   const auto arm = PoseAction(Grip(d), rot, target, DownRotation(y, tilt), options_.pos_gain,
                               options_.rot_gain, s.max_action);
   for (int k = 0; k < 6; ++k) a[k] = arm[k];
@@ -271,30 +277,73 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
   const double obj_yaw0 = BodyYaw(d, obj);
   double hand_yaw = last_yaw_;
   Vector3d local = g.point;
-  if (g.rim_radius > 0) {
-    // Pinch the wall radially: the rim point lies along the closing axis of the current yaw;
-    // of its two sides take the one farther from other bodies.
-    const Vector3d c(std::sin(hand_yaw), -std::cos(hand_yaw), 0);
-    double best = -1;
-    for (double sgn : {1.0, -1.0}) {
-      const Vector3d p = obj_pos0 + sgn * g.rim_radius * c;
-      double clearance = 1e9;
-      for (int b = 1; b < m_->nbody; ++b) {
-        if (m_->body_parentid[b] != 0 || b == obj) continue;
-        const std::string name = mj_id2name(m_, mjOBJ_BODY, b) ? mj_id2name(m_, mjOBJ_BODY, b) : "";
-        if (name.rfind("robot0", 0) == 0 || index.CategoryOf(name).empty()) continue;
-        const Vector3d q = V3(d->xpos + 3 * b);
-        if (q[2] < obj_pos0[2] - 0.02 && (q.head<2>() - obj_pos0.head<2>()).norm() < 0.03) continue;
-        clearance = std::min(clearance, (q.head<2>() - p.head<2>()).norm());
+  // Candidate grasps are scored by how far the hand's footprint (a 20 cm bar along the
+  // closing axis, 4 cm above the grip) stays from taller neighbours.
+  const double grip_top = obj_pos0[2] + g.point[2] + 0.03;
+  std::vector<std::pair<Eigen::Vector2d, double>> obstacles;
+  for (const auto* list : {&task.fixtures, &task.objects}) {
+    for (const auto& inst : *list) {
+      if (inst.name == object) continue;
+      const int b = index.Entity(inst.name).body_id;
+      const AssetInfo& info = GetAssetInfo(inst.category);
+      const Vector3d q = V3(d->xpos + 3 * b);
+      if (q[2] + info.height_m < grip_top) continue;
+      if (q[2] < obj_pos0[2] - 0.01 &&
+          (q.head<2>() - obj_pos0.head<2>()).norm() < info.horizontal_radius_m) {
+        continue;  // the support under the object
       }
-      if (clearance > best) {
-        best = clearance;
-        local = Vector3d(sgn * g.rim_radius * c[0], sgn * g.rim_radius * c[1], g.point[2]);
+      obstacles.push_back({q.head<2>(), 0.7 * info.horizontal_radius_m});
+    }
+  }
+  auto clearance_of = [&](const Eigen::Vector2d& p, double yaw) {
+    const Eigen::Vector2d c(std::sin(yaw), -std::cos(yaw));
+    double clearance = 0.3;
+    for (const auto& [o, rad] : obstacles) {
+      const double t = std::clamp((o - p).dot(c), -0.10, 0.10);
+      clearance = std::min(clearance, (p + t * c - o).norm() - rad);
+    }
+    return clearance;
+  };
+  if (g.rim_radius > 0 || g.free_yaw) {
+    // Round objects: any yaw (and, for a rim pinch, either side of the rim); ties go to the
+    // yaw nearest the current one.
+    double best = -1e9;
+    for (double yaw : {0.0, M_PI / 4, -M_PI / 4, M_PI / 2}) {
+      const double y = WrapHalf(yaw);
+      const Eigen::Vector2d c(std::sin(y), -std::cos(y));
+      for (double sgn : {1.0, -1.0}) {
+        if (g.rim_radius <= 0 && sgn < 0) continue;
+        const Eigen::Vector2d p = obj_pos0.head<2>() + sgn * g.rim_radius * c;
+        const double score = clearance_of(p, y) - 0.02 * std::abs(WrapHalf(y - last_yaw_));
+        if (score > best) {
+          best = score;
+          hand_yaw = y;
+          local = Vector3d(sgn * g.rim_radius * c[0], sgn * g.rim_radius * c[1], g.point[2]);
+        }
       }
     }
-    // `local` is in world-aligned offsets here (the rim is symmetric).
   } else {
-    if (!g.free_yaw) hand_yaw = WrapHalf(obj_yaw0 + g.yaw_local);
+    // Narrow boxes and bottles may be pinched up to ~35 deg off their short axis when that
+    // keeps the hand clear of a neighbour.
+    static const char* const kSkewable[] = {"butter", "cream_cheese", "chocolate_pudding",
+                                            "cookies", "milk", "orange_juice", "ketchup",
+                                            "salad_dressing", "bbq_sauce"};
+    const bool skew = std::find_if(std::begin(kSkewable), std::end(kSkewable), [&](const char* c) {
+                        return obj_cat == c;
+                      }) != std::end(kSkewable);
+    const double nominal = WrapHalf(obj_yaw0 + g.yaw_local);
+    hand_yaw = nominal;
+    if (skew) {
+      double best = -1e9;
+      for (double off : {0.0, 0.3, -0.3, 0.6, -0.6}) {
+        const double y = WrapHalf(nominal + off);
+        const double score = std::min(clearance_of(obj_pos0.head<2>(), y), 0.02) - 0.01 * std::abs(off);
+        if (score > best) {
+          best = score;
+          hand_yaw = y;
+        }
+      }
+    }
     const double cy = std::cos(obj_yaw0), sy = std::sin(obj_yaw0);
     local = Vector3d(cy * g.point[0] - sy * g.point[1], sy * g.point[0] + cy * g.point[1],
                      g.point[2]);
@@ -327,7 +376,7 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     const double h = GetAssetInfo(index.CategoryOf(dest)).height_m;
     release = [b, h](const mjData* d) {
       const Vector3d c = V3(d->xpos + 3 * b);
-      return Vector3d(c[0], c[1], c[2] + h + 0.015);
+      return Vector3d(c[0], c[1], c[2] + h + 0.008);
     };
   }
   const Vector3d rel0 = release(d);
@@ -424,9 +473,15 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     s.require_reach = false;
     segments_.push_back(s);
   }
-  // Object-space control: move the hand so the object's origin goes to `goal`.
-  auto object_target = [obj, site](const mjData* d, const Vector3d& goal) {
-    return Vector3d(V3(d->site_xpos + 3 * site) + goal - V3(d->xpos + 3 * obj));
+  // Object-space control: the hand goes to `goal` minus the object's offset from the grip site,
+  // measured once when the grasp closes (a fixed offset: a slipped or missed grasp cannot make
+  // the target run away).
+  auto offset = std::make_shared<Vector3d>(Vector3d::Constant(NAN));
+  auto object_target = [obj, site, offset](const mjData* d, const Vector3d& goal) {
+    if (std::isnan((*offset)[0])) {
+      *offset = V3(d->xpos + 3 * obj) - V3(d->site_xpos + 3 * site);
+    }
+    return Vector3d(goal - *offset);
   };
   // 4. Lift straight up.
   {
@@ -592,9 +647,10 @@ void ScriptedExpert::AddOpenDrawer(const mjData* d, const std::string& region) {
   {
     ExpertSegment s;
     s.name = "drawer: above handle";
-    s.target = [grasp](const mjData* d) { return Vector3d(grasp(d) + Vector3d(0, 0, 0.08)); };
+    s.target = [grasp](const mjData* d) { return Vector3d(grasp(d) + Vector3d(0, 0, 0.06)); };
     s.yaw = fixed_yaw;
-    s.tol_m = 0.006;
+    s.precise = true;
+    s.tol_m = 0.002;
     s.max_steps = 80;
     segments_.push_back(s);
   }
@@ -603,8 +659,9 @@ void ScriptedExpert::AddOpenDrawer(const mjData* d, const std::string& region) {
     s.name = "drawer: descend";
     s.target = grasp;
     s.yaw = fixed_yaw;
-    s.max_action = 0.5;
-    s.tol_m = 0.005;
+    s.precise = true;
+    s.max_action = 0.4;
+    s.tol_m = 0.004;
     s.max_steps = 40;
     segments_.push_back(s);
   }

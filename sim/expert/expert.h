@@ -45,7 +45,7 @@ struct ExpertOptions {
   double reach_tol_m = 0.008;    // a waypoint is reached within this distance ...
   double yaw_tol_rad = 0.08;     // ... and this yaw error
   int grasp_close_steps = 9;     // gripper close duration (a full swing takes ~8 steps)
-  int release_steps = 6;         // gripper open duration before retreating
+  int release_steps = 8;         // gripper open duration before retreating
 };
 
 // One motion segment of the plan: a grip-site target (re-evaluated every step, so it can track
@@ -66,6 +66,8 @@ struct ExpertSegment {
   // Optional: the segment ends as soon as this holds (after min_steps).
   std::function<bool(const mjData*)> done;
   bool require_reach = true;  // false: only min_steps / done / max_steps end it
+  // Precise segments integrate the xy error (removes the OSC's steady-state offset).
+  bool precise = false;
 };
 
 class ScriptedExpert {
@@ -103,6 +105,7 @@ class ScriptedExpert {
   std::vector<ExpertSegment> segments_;
   size_t segment_ = 0;
   int segment_steps_ = 0;
+  Eigen::Vector3d integral_ = Eigen::Vector3d::Zero();  // xy error integral of precise moves
   // Yaw the hand holds when a segment does not care (the last commanded yaw).
   double last_yaw_ = 0;
 };
