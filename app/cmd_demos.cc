@@ -23,8 +23,7 @@ void AddDemosCommand(CLI::App& root) {
       "demos", "Write expert demonstrations (LIBERO HDF5 layout) from training init states");
   cmd->add_option("--suite", *suite, "only this suite");
   cmd->add_option("--task", *task, "only this task (index within --suite, or <suite>/<index>)");
-  cmd->add_option("--per-task", opts->per_task, "successful demos per task")
-      ->capture_default_str();
+  cmd->add_option("--per-task", opts->per_task, "successful demos per task")->capture_default_str();
   cmd->add_option("--size", opts->image_size, "image size, px (128 as LIBERO; 224 available)")
       ->capture_default_str();
   cmd->add_option("--out", opts->out_dir, "output directory")->capture_default_str();
@@ -32,9 +31,8 @@ void AddDemosCommand(CLI::App& root) {
   cmd->callback([=] {
     std::vector<const sim::TaskSpec*> tasks;
     if (!task->empty()) {
-      const std::string key = (!suite->empty() && task->find('/') == std::string::npos)
-                                  ? *suite + "/" + *task
-                                  : *task;
+      const std::string key =
+          (!suite->empty() && task->find('/') == std::string::npos) ? *suite + "/" + *task : *task;
       tasks.push_back(&sim::FindTask(key));
     } else {
       for (const auto& t : sim::AllTasks()) {

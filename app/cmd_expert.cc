@@ -136,9 +136,8 @@ void Eval(const std::string& suite, const std::string& task, int inits, int jobs
     per_suite[t->suite].second += inits;
     char line[512];
     std::snprintf(line, sizeof(line), "| %s | %d | %s | %d/%d (%.0f%%) | %.1f | %s |\n",
-                  t->suite.c_str(), t->index, t->instruction.c_str(), ok, inits,
-                  100.0 * ok / inits, ok ? static_cast<double>(steps) / ok : 0.0,
-                  fails.empty() ? "-" : fails.c_str());
+                  t->suite.c_str(), t->index, t->instruction.c_str(), ok, inits, 100.0 * ok / inits,
+                  ok ? static_cast<double>(steps) / ok : 0.0, fails.empty() ? "-" : fails.c_str());
     table << line;
   }
   std::ostringstream summary;
@@ -179,8 +178,8 @@ void Run(const std::string& key, int init, bool verbose) {
     states.resize(init + 1);
     states[init] = sim::GenerateInitState(t, sim::SeedStream::kEval, init);
   }
-  FS_CHECK(init >= 0 && init < static_cast<int>(states.size()), "--init ", init,
-           " out of range (", states.size(), " stored)");
+  FS_CHECK(init >= 0 && init < static_cast<int>(states.size()), "--init ", init, " out of range (",
+           states.size(), " stored)");
   auto scene = sim::SceneFor(t, states[init]);
   sim::Episode episode(scene, states[init]);
   episode.Reset();
@@ -193,8 +192,9 @@ void Run(const std::string& key, int init, bool verbose) {
       last = expert.phase();
       const mjData* d = episode.env().data();
       const int gs = scene->model()->robot().grip_site;
-      std::printf("step %3d  %-28s yaw %.2f grip (%.3f %.3f %.3f)\n", episode.policy_steps(), last.c_str(), sim::HandYawOf(d->site_xmat + 9 * gs),
-                  d->site_xpos[3 * gs], d->site_xpos[3 * gs + 1], d->site_xpos[3 * gs + 2]);
+      std::printf("step %3d  %-28s yaw %.2f grip (%.3f %.3f %.3f)\n", episode.policy_steps(),
+                  last.c_str(), sim::HandYawOf(d->site_xmat + 9 * gs), d->site_xpos[3 * gs],
+                  d->site_xpos[3 * gs + 1], d->site_xpos[3 * gs + 2]);
     }
     episode.Step(a);
   }
@@ -232,8 +232,8 @@ void AddExpertCommand(CLI::App& root) {
   auto suite = std::make_shared<std::string>();
   auto task = std::make_shared<std::string>();
   auto inits = std::make_shared<int>(sim::kNumEvalInitStates);
-  auto jobs = std::make_shared<int>(
-      std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+  auto jobs =
+      std::make_shared<int>(std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
   auto write = std::make_shared<std::string>();
   CLI::App* eval = cmd->add_subcommand("eval", "Success rate per task over stored init states");
   eval->add_option("--suite", *suite, "only this suite");

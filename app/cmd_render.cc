@@ -141,8 +141,8 @@ void RenderVideo(const std::string& key, int init, const std::string& actions_pa
                  const std::string& out, int size) {
   const TaskSpec& t = sim::FindTask(key);
   const auto states = EvalStatesOrGenerate(t, init);
-  FS_CHECK(init >= 0 && init < static_cast<int>(states.size()), "--init ", init,
-           " out of range (", states.size(), " stored)");
+  FS_CHECK(init >= 0 && init < static_cast<int>(states.size()), "--init ", init, " out of range (",
+           states.size(), " stored)");
   std::vector<Action> given;
   if (!actions_path.empty()) given = ReadActions(actions_path);
   auto scene = sim::SceneFor(t, states[init]);
@@ -194,8 +194,7 @@ void RenderVideo(const std::string& key, int init, const std::string& actions_pa
   const Observation obs = episode.Observe(true);
   char line2[160];
   std::snprintf(line2, sizeof(line2), "%s  init %d  step %d/%d  %s", t.id.c_str(), init,
-                episode.policy_steps(), t.max_steps,
-                sim::EpisodeStatusName(episode.status()));
+                episode.policy_steps(), t.max_steps, sim::EpisodeStatusName(episode.status()));
   const ImageU8 last = Compose(obs, t.instruction, line2);
   for (int i = 0; i < 20; ++i) emit(last);  // hold the final frame for 1 s
   FS_CHECK(pclose(pipe) == 0, "ffmpeg failed writing ", out);
@@ -256,8 +255,9 @@ void AddRenderCommand(CLI::App& root) {
   cmd->add_option("--task", *task, "task index within --suite (or <suite>/<index>)");
   cmd->add_option("--init", *init, "stored eval init state")->capture_default_str();
   cmd->add_option("--actions", *actions, "N x 7 actions (.npy or .csv) instead of the expert");
-  cmd->add_option("--out", *out, "output file (default render.mp4 / "
-                                 "results/suites/contact_sheet.png)");
+  cmd->add_option("--out", *out,
+                  "output file (default render.mp4 / "
+                  "results/suites/contact_sheet.png)");
   cmd->add_option("--size", *size, "camera image size, px (video 224, contact sheet 160)");
   cmd->add_flag("--contact-sheet", *sheet, "render the contact sheet of all tasks");
   cmd->callback([=] {
@@ -267,11 +267,9 @@ void AddRenderCommand(CLI::App& root) {
       return;
     }
     FS_CHECK(!task->empty(), "render: --task is required (or --contact-sheet)");
-    const std::string key = (!suite->empty() && task->find('/') == std::string::npos)
-                                ? *suite + "/" + *task
-                                : *task;
-    RenderVideo(key, *init, *actions, out->empty() ? "render.mp4" : *out,
-                *size > 0 ? *size : 224);
+    const std::string key =
+        (!suite->empty() && task->find('/') == std::string::npos) ? *suite + "/" + *task : *task;
+    RenderVideo(key, *init, *actions, out->empty() ? "render.mp4" : *out, *size > 0 ? *size : 224);
   });
 }
 

@@ -79,8 +79,8 @@ int TextWidth(const std::string& text, int scale) {
   return static_cast<int>(text.size()) * (kGlyphW + 1) * scale;
 }
 
-int DrawText(ImageU8& image, int x, int y, const std::string& text,
-             std::array<std::uint8_t, 3> rgb, int scale) {
+int DrawText(ImageU8& image, int x, int y, const std::string& text, std::array<std::uint8_t, 3> rgb,
+             int scale) {
   for (char ch : text) {
     const char u = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
     auto it = Glyphs().find(u);
@@ -89,7 +89,8 @@ int DrawText(ImageU8& image, int x, int y, const std::string& text,
       for (int c = 0; c < kGlyphW; ++c) {
         if (!(g[r] & (0x10 >> c))) continue;
         for (int dy = 0; dy < scale; ++dy) {
-          for (int dx = 0; dx < scale; ++dx) Put(image, x + c * scale + dx, y + r * scale + dy, rgb);
+          for (int dx = 0; dx < scale; ++dx)
+            Put(image, x + c * scale + dx, y + r * scale + dy, rgb);
         }
       }
     }

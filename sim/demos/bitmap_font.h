@@ -16,8 +16,8 @@ inline constexpr int kGlyphW = 5, kGlyphH = 7;
 
 // Draws `text` with its top-left corner at (x, y) (pixels, may clip) in `rgb`, each font pixel
 // a scale x scale block. Returns the x after the last glyph.
-int DrawText(ImageU8& image, int x, int y, const std::string& text,
-             std::array<std::uint8_t, 3> rgb, int scale = 1);
+int DrawText(ImageU8& image, int x, int y, const std::string& text, std::array<std::uint8_t, 3> rgb,
+             int scale = 1);
 
 // Width in pixels DrawText would use.
 int TextWidth(const std::string& text, int scale = 1);

@@ -96,8 +96,8 @@ void WriteDataset(hid_t group, const char* name, hid_t mem_type, hid_t file_type
 
 // Reads a dataset of `mem_type` elements; checks its rank and the leading dimension.
 template <typename T>
-std::vector<T> ReadDataset(hid_t group, const std::string& where, const char* name,
-                           hid_t mem_type, int rank, std::vector<hsize_t>* dims_out) {
+std::vector<T> ReadDataset(hid_t group, const std::string& where, const char* name, hid_t mem_type,
+                           int rank, std::vector<hsize_t>* dims_out) {
   FS_CHECK(H5Lexists(group, name, H5P_DEFAULT) > 0, where, ": missing dataset '", name, "'");
   const hid_t ds = H5Dopen2(group, name, H5P_DEFAULT);
   FS_CHECK(ds >= 0, where, ": cannot open dataset '", name, "'");
@@ -129,20 +129,18 @@ hsize_t U(int v) { return static_cast<hsize_t>(v); }
 }  // namespace
 
 bool DemoEpisode::operator==(const DemoEpisode& o) const {
-  return num_samples == o.num_samples && init_index == o.init_index &&
-         image_size == o.image_size && agentview_rgb == o.agentview_rgb &&
-         eye_in_hand_rgb == o.eye_in_hand_rgb && ee_pos == o.ee_pos && ee_ori == o.ee_ori &&
-         gripper_states == o.gripper_states && joint_states == o.joint_states &&
-         actions == o.actions && state_dim == o.state_dim && states == o.states &&
-         rewards == o.rewards && dones == o.dones;
+  return num_samples == o.num_samples && init_index == o.init_index && image_size == o.image_size &&
+         agentview_rgb == o.agentview_rgb && eye_in_hand_rgb == o.eye_in_hand_rgb &&
+         ee_pos == o.ee_pos && ee_ori == o.ee_ori && gripper_states == o.gripper_states &&
+         joint_states == o.joint_states && actions == o.actions && state_dim == o.state_dim &&
+         states == o.states && rewards == o.rewards && dones == o.dones;
 }
 
 bool DemoFileInfo::operator==(const DemoFileInfo& o) const {
   return language_instruction == o.language_instruction && suite == o.suite &&
          task_id == o.task_id && task_index == o.task_index && arena == o.arena &&
-         image_size == o.image_size && control_hz == o.control_hz &&
-         init_stream == o.init_stream && git_revision == o.git_revision &&
-         env_args == o.env_args;
+         image_size == o.image_size && control_hz == o.control_hz && init_stream == o.init_stream &&
+         git_revision == o.git_revision && env_args == o.env_args;
 }
 
 DemoFileWriter::DemoFileWriter(const std::string& path, const DemoFileInfo& info)
@@ -179,13 +177,13 @@ void DemoFileWriter::Append(const DemoEpisode& e) {
   FS_CHECK(!finished_, path_, ": Append after Finish");
   const int n = e.num_samples;
   const size_t img = static_cast<size_t>(n) * e.image_size * e.image_size * 3;
-  FS_CHECK(e.agentview_rgb.size() == img && e.eye_in_hand_rgb.size() == img &&
-               e.ee_pos.size() == 3u * n && e.ee_ori.size() == 3u * n &&
-               e.gripper_states.size() == 2u * n && e.joint_states.size() == 7u * n &&
-               e.actions.size() == 7u * n &&
-               e.states.size() == static_cast<size_t>(n) * e.state_dim &&
-               e.rewards.size() == static_cast<size_t>(n) && e.dones.size() == static_cast<size_t>(n),
-           path_, ": demo arrays do not match num_samples ", n);
+  FS_CHECK(
+      e.agentview_rgb.size() == img && e.eye_in_hand_rgb.size() == img &&
+          e.ee_pos.size() == 3u * n && e.ee_ori.size() == 3u * n &&
+          e.gripper_states.size() == 2u * n && e.joint_states.size() == 7u * n &&
+          e.actions.size() == 7u * n && e.states.size() == static_cast<size_t>(n) * e.state_dim &&
+          e.rewards.size() == static_cast<size_t>(n) && e.dones.size() == static_cast<size_t>(n),
+      path_, ": demo arrays do not match num_samples ", n);
   const std::string name = "demo_" + std::to_string(count_);
   const hid_t g = H5Gcreate2(data_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
   FS_CHECK(g >= 0, tmp_, ": cannot create group ", name);
@@ -197,17 +195,14 @@ void DemoFileWriter::Append(const DemoEpisode& e) {
                e.agentview_rgb.data(), true);
   WriteDataset(obs, "eye_in_hand_rgb", H5T_NATIVE_UINT8, H5T_STD_U8LE, {U(n), s, s, 3},
                e.eye_in_hand_rgb.data(), true);
-  WriteDataset(obs, "ee_pos", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {U(n), 3}, e.ee_pos.data(),
-               false);
-  WriteDataset(obs, "ee_ori", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {U(n), 3}, e.ee_ori.data(),
-               false);
+  WriteDataset(obs, "ee_pos", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {U(n), 3}, e.ee_pos.data(), false);
+  WriteDataset(obs, "ee_ori", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {U(n), 3}, e.ee_ori.data(), false);
   WriteDataset(obs, "gripper_states", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {U(n), 2},
                e.gripper_states.data(), false);
   WriteDataset(obs, "joint_states", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {U(n), 7},
                e.joint_states.data(), false);
   H5Gclose(obs);
-  WriteDataset(g, "actions", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {U(n), 7}, e.actions.data(),
-               false);
+  WriteDataset(g, "actions", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {U(n), 7}, e.actions.data(), false);
   WriteDataset(g, "states", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {U(n), U(e.state_dim)},
                e.states.data(), false);
   WriteDataset(g, "rewards", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {U(n)}, e.rewards.data(), false);
@@ -309,8 +304,7 @@ DemoEpisode DemoReader::Read(const std::string& demo) const {
     e.ee_ori = ReadDataset<double>(obs, where, "ee_ori", H5T_NATIVE_DOUBLE, 2, nullptr);
     e.gripper_states =
         ReadDataset<double>(obs, where, "gripper_states", H5T_NATIVE_DOUBLE, 2, nullptr);
-    e.joint_states =
-        ReadDataset<double>(obs, where, "joint_states", H5T_NATIVE_DOUBLE, 2, nullptr);
+    e.joint_states = ReadDataset<double>(obs, where, "joint_states", H5T_NATIVE_DOUBLE, 2, nullptr);
     H5Gclose(obs);
     e.actions = ReadDataset<double>(g, where, "actions", H5T_NATIVE_DOUBLE, 2, nullptr);
     e.states = ReadDataset<double>(g, where, "states", H5T_NATIVE_DOUBLE, 2, &dims);

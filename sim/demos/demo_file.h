@@ -29,8 +29,8 @@ namespace foresight::sim {
 // One demonstration's arrays (row-major, N samples).
 struct DemoEpisode {
   int num_samples = 0;
-  int init_index = 0;   // index in the training init-state stream
-  int image_size = 0;   // H = W, px (0: no images)
+  int init_index = 0;                         // index in the training init-state stream
+  int image_size = 0;                         // H = W, px (0: no images)
   std::vector<std::uint8_t> agentview_rgb;    // N * H * W * 3
   std::vector<std::uint8_t> eye_in_hand_rgb;  // N * H * W * 3
   std::vector<double> ee_pos;                 // N * 3

@@ -120,70 +120,70 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
       if (k >= tasks.size()) return;
       const TaskSpec& task = *tasks[k];
       try {
-      const std::string final_path = DemoFilePath(task, options.out_dir);
-      if (fs::exists(final_path)) {
+        const std::string final_path = DemoFilePath(task, options.out_dir);
+        if (fs::exists(final_path)) {
+          std::lock_guard<std::mutex> lock(mu);
+          ++report.tasks_done;
+          progress.Advance(options.per_task, task.id + " (exists)");
+          continue;
+        }
+        const fs::path parts = PartsDir(task, options.out_dir);
+        fs::create_directories(parts);
+        // Resume: count the attempts already decided.
+        int attempt = 0, successes = 0;
+        for (;; ++attempt) {
+          const fs::path ok = parts / ("attempt_" + std::to_string(attempt) + ".hdf5");
+          const fs::path bad = parts / ("attempt_" + std::to_string(attempt) + ".fail");
+          if (fs::exists(ok)) {
+            ++successes;
+          } else if (!fs::exists(bad)) {
+            break;
+          }
+        }
+        progress.Advance(std::min(successes, options.per_task));
+        bool interrupted = false;
+        const int max_attempts = options.per_task * options.max_attempts_factor;
+        while (successes < options.per_task && attempt < max_attempts) {
+          if (options.stop_after_attempts >= 0 && budget.fetch_sub(1) <= 0) {
+            interrupted = true;
+            break;
+          }
+          DemoEpisode demo;
+          const bool ok = RecordDemo(task, attempt, options.image_size, &demo);
+          const fs::path base = parts / ("attempt_" + std::to_string(attempt));
+          if (ok) {
+            WriteDemoFile(base.string() + ".hdf5", InfoFor(task, options.image_size), {demo});
+            ++successes;
+            progress.Advance(1, task.id);
+          } else {
+            Touch(base.string() + ".fail");
+          }
+          ++attempt;
+          std::lock_guard<std::mutex> lock(mu);
+          ++report.attempts;
+          report.demos_written += ok ? 1 : 0;
+        }
+        if (interrupted || successes < options.per_task) {
+          std::lock_guard<std::mutex> lock(mu);
+          report.incomplete.push_back(task.id);
+          continue;
+        }
+        // Merge the first per_task successes in attempt order.
+        {
+          DemoFileWriter writer(final_path, InfoFor(task, options.image_size));
+          int merged = 0;
+          for (int i = 0; i < attempt && merged < options.per_task; ++i) {
+            const fs::path p = parts / ("attempt_" + std::to_string(i) + ".hdf5");
+            if (!fs::exists(p)) continue;
+            DemoReader part(p.string());
+            writer.Append(part.Read(part.demos().at(0)));
+            ++merged;
+          }
+          writer.Finish();
+        }
+        fs::remove_all(parts);
         std::lock_guard<std::mutex> lock(mu);
         ++report.tasks_done;
-        progress.Advance(options.per_task, task.id + " (exists)");
-        continue;
-      }
-      const fs::path parts = PartsDir(task, options.out_dir);
-      fs::create_directories(parts);
-      // Resume: count the attempts already decided.
-      int attempt = 0, successes = 0;
-      for (;; ++attempt) {
-        const fs::path ok = parts / ("attempt_" + std::to_string(attempt) + ".hdf5");
-        const fs::path bad = parts / ("attempt_" + std::to_string(attempt) + ".fail");
-        if (fs::exists(ok)) {
-          ++successes;
-        } else if (!fs::exists(bad)) {
-          break;
-        }
-      }
-      progress.Advance(std::min(successes, options.per_task));
-      bool interrupted = false;
-      const int max_attempts = options.per_task * options.max_attempts_factor;
-      while (successes < options.per_task && attempt < max_attempts) {
-        if (options.stop_after_attempts >= 0 && budget.fetch_sub(1) <= 0) {
-          interrupted = true;
-          break;
-        }
-        DemoEpisode demo;
-        const bool ok = RecordDemo(task, attempt, options.image_size, &demo);
-        const fs::path base = parts / ("attempt_" + std::to_string(attempt));
-        if (ok) {
-          WriteDemoFile(base.string() + ".hdf5", InfoFor(task, options.image_size), {demo});
-          ++successes;
-          progress.Advance(1, task.id);
-        } else {
-          Touch(base.string() + ".fail");
-        }
-        ++attempt;
-        std::lock_guard<std::mutex> lock(mu);
-        ++report.attempts;
-        report.demos_written += ok ? 1 : 0;
-      }
-      if (interrupted || successes < options.per_task) {
-        std::lock_guard<std::mutex> lock(mu);
-        report.incomplete.push_back(task.id);
-        continue;
-      }
-      // Merge the first per_task successes in attempt order.
-      {
-        DemoFileWriter writer(final_path, InfoFor(task, options.image_size));
-        int merged = 0;
-        for (int i = 0; i < attempt && merged < options.per_task; ++i) {
-          const fs::path p = parts / ("attempt_" + std::to_string(i) + ".hdf5");
-          if (!fs::exists(p)) continue;
-          DemoReader part(p.string());
-          writer.Append(part.Read(part.demos().at(0)));
-          ++merged;
-        }
-        writer.Finish();
-      }
-      fs::remove_all(parts);
-      std::lock_guard<std::mutex> lock(mu);
-      ++report.tasks_done;
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(mu);
         errors.push_back(task.id + ": " + e.what());

@@ -21,10 +21,10 @@
 namespace foresight::sim {
 
 struct DemoGenOptions {
-  int per_task = 50;         // successful demonstrations per task
-  int image_size = 128;      // px, both cameras (LIBERO: 128; 224 for openpi-style data)
+  int per_task = 50;     // successful demonstrations per task
+  int image_size = 128;  // px, both cameras (LIBERO: 128; 224 for openpi-style data)
   std::string out_dir = "data";
-  int jobs = 1;              // tasks in parallel (threads, each with its own Env)
+  int jobs = 1;                 // tasks in parallel (threads, each with its own Env)
   int max_attempts_factor = 3;  // give up on a task after per_task * factor attempts
   // Testing aid: stop after this many new attempts in total (-1: no limit), as if interrupted.
   int stop_after_attempts = -1;
@@ -38,9 +38,9 @@ std::string DemoFilePath(const TaskSpec& task, const std::string& out_dir);
 bool RecordDemo(const TaskSpec& task, int init_index, int image_size, DemoEpisode* demo);
 
 struct DemoGenReport {
-  int tasks_done = 0;        // tasks whose final file exists
-  int demos_written = 0;     // successful attempts recorded in this run
-  int attempts = 0;          // attempts run in this run
+  int tasks_done = 0;                   // tasks whose final file exists
+  int demos_written = 0;                // successful attempts recorded in this run
+  int attempts = 0;                     // attempts run in this run
   std::vector<std::string> incomplete;  // tasks not finished (interrupted or too many failures)
 };
 

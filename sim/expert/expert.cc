@@ -47,9 +47,9 @@ Vector3d BodyAxis(const mjData* d, int body, int k) {
 // origin), the hand yaw relative to the object's yaw, and its symmetry.
 struct GraspSpec {
   Vector3d point{0, 0, 0.04};
-  double yaw_local = 0;  // hand yaw relative to the object (0: fingers close along local y)
-  bool free_yaw = false;      // round: any yaw works (the current hand yaw is kept)
-  double rim_radius = 0;      // > 0: pinch the wall at this radius, radially
+  double yaw_local = 0;   // hand yaw relative to the object (0: fingers close along local y)
+  bool free_yaw = false;  // round: any yaw works (the current hand yaw is kept)
+  double rim_radius = 0;  // > 0: pinch the wall at this radius, radially
 };
 
 // Grasps that lift each category with the 8 cm gripper (tests/assets/asset_grasp_test.cc
@@ -325,9 +325,9 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
   } else {
     // Narrow boxes and bottles may be pinched up to ~35 deg off their short axis when that
     // keeps the hand clear of a neighbour.
-    static const char* const kSkewable[] = {"butter", "cream_cheese", "chocolate_pudding",
-                                            "cookies", "milk", "orange_juice", "ketchup",
-                                            "salad_dressing", "bbq_sauce"};
+    static const char* const kSkewable[] = {"butter",  "cream_cheese",   "chocolate_pudding",
+                                            "cookies", "milk",           "orange_juice",
+                                            "ketchup", "salad_dressing", "bbq_sauce"};
     const bool skew = std::find_if(std::begin(kSkewable), std::end(kSkewable), [&](const char* c) {
                         return obj_cat == c;
                       }) != std::end(kSkewable);
@@ -337,7 +337,8 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
       double best = -1e9;
       for (double off : {0.0, 0.3, -0.3, 0.6, -0.6}) {
         const double y = WrapHalf(nominal + off);
-        const double score = std::min(clearance_of(obj_pos0.head<2>(), y), 0.02) - 0.01 * std::abs(off);
+        const double score =
+            std::min(clearance_of(obj_pos0.head<2>(), y), 0.02) - 0.01 * std::abs(off);
         if (score > best) {
           best = score;
           hand_yaw = y;
@@ -345,8 +346,8 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
       }
     }
     const double cy = std::cos(obj_yaw0), sy = std::sin(obj_yaw0);
-    local = Vector3d(cy * g.point[0] - sy * g.point[1], sy * g.point[0] + cy * g.point[1],
-                     g.point[2]);
+    local =
+        Vector3d(cy * g.point[0] - sy * g.point[1], sy * g.point[0] + cy * g.point[1], g.point[2]);
   }
   const Vector3d grasp_offset = local;  // world-aligned offset from the object origin
   const double grasp_z = g.point[2];    // grip height above the object origin
@@ -394,7 +395,8 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
       // Distance from the path segment (xy) to the instance origin.
       const Eigen::Vector2d a = obj_pos0.head<2>(), bb = rel0.head<2>(), p = q.head<2>();
       const Eigen::Vector2d ab = bb - a;
-      const double t = ab.squaredNorm() > 1e-9 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
+      const double t =
+          ab.squaredNorm() > 1e-9 ? std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0) : 0.0;
       const double dist = (a + t * ab - p).norm();
       if (inst.name == dest_instance) {
         if (dest_cat != "microwave") top = std::max(top, inst_top);
@@ -439,7 +441,9 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
   {
     ExpertSegment s;
     s.name = "approach " + object;
-    s.target = [grasp_world](const mjData* d) { return Vector3d(grasp_world(d) + Vector3d(0, 0, 0.08)); };
+    s.target = [grasp_world](const mjData* d) {
+      return Vector3d(grasp_world(d) + Vector3d(0, 0, 0.08));
+    };
     s.yaw = fixed_yaw;
     s.tol_m = 0.015;
     s.max_steps = 70;
@@ -873,7 +877,9 @@ void ScriptedExpert::AddCloseDoor(const mjData* d, const std::string& microwave)
   {
     ExpertSegment s;
     s.name = "door: above";
-    s.target = [point](const mjData* d) { return Vector3d(point(d, 0, 0.05) + Vector3d(0, 0, 0.16)); };
+    s.target = [point](const mjData* d) {
+      return Vector3d(point(d, 0, 0.05) + Vector3d(0, 0, 0.16));
+    };
     s.yaw = fixed_yaw;
     s.gripper = 1;
     s.tol_m = 0.015;

@@ -38,14 +38,14 @@ namespace foresight::sim {
 
 // Gains and tolerances of the expert's motions (defaults tuned on the 40 tasks).
 struct ExpertOptions {
-  double pos_gain = 1.6;         // action = gain * position error / 0.05 m (then clipped)
-  double rot_gain = 1.2;         // action = gain * rotation error / 0.5 rad (then clipped)
-  double max_action = 1.0;       // clip of the arm action's largest component, free moves
-  double fine_action = 0.6;      // clip for descents, grasps and placements
-  double reach_tol_m = 0.008;    // a waypoint is reached within this distance ...
-  double yaw_tol_rad = 0.08;     // ... and this yaw error
-  int grasp_close_steps = 9;     // gripper close duration (a full swing takes ~8 steps)
-  int release_steps = 8;         // gripper open duration before retreating
+  double pos_gain = 1.6;       // action = gain * position error / 0.05 m (then clipped)
+  double rot_gain = 1.2;       // action = gain * rotation error / 0.5 rad (then clipped)
+  double max_action = 1.0;     // clip of the arm action's largest component, free moves
+  double fine_action = 0.6;    // clip for descents, grasps and placements
+  double reach_tol_m = 0.008;  // a waypoint is reached within this distance ...
+  double yaw_tol_rad = 0.08;   // ... and this yaw error
+  int grasp_close_steps = 9;   // gripper close duration (a full swing takes ~8 steps)
+  int release_steps = 8;       // gripper open duration before retreating
 };
 
 // One motion segment of the plan: a grip-site target (re-evaluated every step, so it can track

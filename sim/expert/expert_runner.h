@@ -16,9 +16,9 @@ namespace foresight::sim {
 
 struct ExpertEpisodeResult {
   bool success = false;
-  std::string status;        // EpisodeStatusName
-  int policy_steps = 0;      // steps after the settle steps
-  std::string last_phase;    // the expert segment running at the end
+  std::string status;           // EpisodeStatusName
+  int policy_steps = 0;         // steps after the settle steps
+  std::string last_phase;       // the expert segment running at the end
   std::vector<Action> actions;  // the policy-step actions, in order
 };
 

@@ -1,11 +1,12 @@
 // HDF5 demo files: exact round trip, and clear errors for missing, corrupt or incomplete files.
+#include "sim/demos/demo_file.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "core/error.h"
-#include "sim/demos/demo_file.h"
 
 namespace foresight::sim {
 namespace {
@@ -52,8 +53,8 @@ DemoFileInfo MakeInfo() {
 }
 
 fs::path TempDir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("foresight_" + name + "_" +
-                                                  std::to_string(::getpid()));
+  const fs::path p =
+      fs::temp_directory_path() / ("foresight_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(p);
   fs::create_directories(p);
   return p;
@@ -92,7 +93,12 @@ TEST(DemoFile, ReaderRejectsMissingCorruptAndIncompleteFiles) {
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     std::ofstream(bad, std::ios::binary).write(bytes.data(), bytes.size() / 3);
   }
-  EXPECT_THROW({ DemoReader r(bad); r.Read(r.demos().at(0)); }, Error);
+  EXPECT_THROW(
+      {
+        DemoReader r(bad);
+        r.Read(r.demos().at(0));
+      },
+      Error);
   // Garbage.
   const std::string junk = (dir / "junk.hdf5").string();
   std::ofstream(junk) << "not an hdf5 file";

@@ -14,7 +14,8 @@ namespace fs = std::filesystem;
 
 TEST(DemoResume, InterruptedRunResumesToIdenticalContent) {
   const TaskSpec& task = FindTask("libero_spatial/0");
-  const fs::path base = fs::temp_directory_path() / ("foresight_resume_" + std::to_string(::getpid()));
+  const fs::path base =
+      fs::temp_directory_path() / ("foresight_resume_" + std::to_string(::getpid()));
   fs::remove_all(base);
   DemoGenOptions o;
   o.per_task = 3;

@@ -48,8 +48,8 @@ TEST(ExpertDeterminism, RerunGivesBitwiseIdenticalActions) {
 
 TEST(ExpertPoseAction, DrivesTowardTargetAndClips) {
   const Eigen::Matrix3d down = DownRotation(0.0);
-  auto a = PoseAction(Eigen::Vector3d(0, 0, 1), down, Eigen::Vector3d(0.01, 0, 1), down, 1.0,
-                      1.0, 1.0);
+  auto a =
+      PoseAction(Eigen::Vector3d(0, 0, 1), down, Eigen::Vector3d(0.01, 0, 1), down, 1.0, 1.0, 1.0);
   EXPECT_NEAR(a[0], 0.2, 1e-12);  // 1 cm / 5 cm
   EXPECT_EQ(a[1], 0.0);
   EXPECT_NEAR(a[3], 0.0, 1e-12);
