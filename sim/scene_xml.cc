@@ -181,9 +181,11 @@ std::string ComposeSceneXml(const SceneXmlOptions& options,
   os << "<mujoco model=\"foresight_" << ArenaName(options.arena) << "\">\n"
      << "  <compiler autolimits=\"true\" angle=\"radian\"/>\n"
      << "  <option timestep=\"0.002\" integrator=\"" << options.integrator << "\"/>\n"
-     // njmax sizes an njmax^2 buffer per mjData in MuJoCo 2.2: 2000 made every scene compile
-     // and Env cost ~0.85 s and 32 MB; 1000 rows hold ~250 pyramidal contacts.
-     << "  <size njmax=\"1000\" nconmax=\"300\" nstack=\"1000000\"/>\n"
+     // Stacked ring-of-boxes objects (bowl on ramekin, LIBERO-Spatial 5) produce > 500 contacts
+     // at reset, so the buffers are generous. Cost: MuJoCo 2.2 allocates an njmax^2 buffer per
+     // mjData (128 MB here) and compiles slower; lowering it needs coarser collision geometry.
+     // TODO(foresight): fewer collision boxes per ring, then njmax 1000. #3
+     << "  <size njmax=\"4000\" nconmax=\"1000\" nstack=\"1000000\"/>\n"
      << "  <visual>\n"
      << "    <global offwidth=\"" << options.offscreen_width << "\" offheight=\""
      << options.offscreen_height << "\"/>\n"
