@@ -9,7 +9,7 @@ PACKAGES=(
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libstb-dev
   libhdf5-dev libsentencepiece-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  ffmpeg
+  ffmpeg gnuplot-nox
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
