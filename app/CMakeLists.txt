@@ -2,6 +2,7 @@
 # command.h). It links every module library this build defines.
 file(GLOB FORESIGHT_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cc)
 add_executable(foresight main.cc command_registry.cc ${FORESIGHT_CMD_SOURCES})
+foresight_protobuf_first(foresight)
 target_link_libraries(foresight PRIVATE foresight_core CLI11::CLI11)
 get_property(_modules GLOBAL PROPERTY FORESIGHT_APP_LIBS)
 foreach(_lib ${_modules})

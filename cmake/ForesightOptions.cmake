@@ -17,3 +17,17 @@ endif()
 function(foresight_app_library target)
   set_property(GLOBAL APPEND PROPERTY FORESIGHT_APP_LIBS ${target})
 endfunction()
+
+# foresight_protobuf_first(<target>): for executables linking both libtorch and Debian's
+# libsentencepiece. libsentencepiece exports copies of protobuf 3.14 internals; loaded before
+# libprotobuf (which libtorch's onnx_proto needs), protobuf's static init resolves into them and
+# crashes before main(). Loading libprotobuf first avoids the crash, at the price that
+# SentencePiece's own version check then fails at use: in such binaries the SentencePiece
+# tokenizer throws (a known limitation; torch-free binaries are unaffected).
+function(foresight_protobuf_first target)
+  find_library(FORESIGHT_PROTOBUF_LIB NAMES protobuf)
+  if(FORESIGHT_PROTOBUF_LIB AND FORESIGHT_WITH_TORCH)
+    target_link_libraries(${target} PRIVATE "-Wl,--push-state,--no-as-needed"
+                          ${FORESIGHT_PROTOBUF_LIB} "-Wl,--pop-state")
+  endif()
+endfunction()

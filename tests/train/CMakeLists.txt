@@ -1,6 +1,8 @@
 foresight_add_test(train_data_test SOURCES data_test.cc LIBS foresight_train_data ${HDF5_C_LIBRARIES})
 target_include_directories(train_data_test PRIVATE ${HDF5_INCLUDE_DIRS})
+foresight_protobuf_first(train_data_test)
 if(NOT FORESIGHT_WITH_TORCH)
   return()
 endif()
 foresight_add_test(train_test SOURCES train_test.cc LIBS foresight_train LABELS slow)
+foresight_protobuf_first(train_test)
