@@ -7,4 +7,4 @@ apt-get download libyaml-cpp-dev libyaml-cpp0.7 libcli11-dev nlohmann-json3-dev 
   libeigen3-dev libgtest-dev libsentencepiece-dev libsentencepiece0 libmujoco-dev libmujoco2.2.2 \
   libccd2 liblodepng0 libqhull-r8.0 libqhull-dev libtinyxml2-9 libosmesa6 libosmesa6-dev \
   libglapi-mesa libllvm15 libz3-4 libedit2 libhdf5-dev libhdf5-103-1 libsz2 libaec0 \
-  libbenchmark-dev libbenchmark1debian pkgconf libpkgconf3 pkgconf-bin libgl-dev
+  libbenchmark-dev libbenchmark1debian pkgconf libpkgconf3 pkgconf-bin libgl-dev libgmock-dev
