@@ -16,6 +16,7 @@
 #include "core/rng.h"
 
 #if defined(FORESIGHT_WITH_PI05)
+#include "policy/engine/cpu_threads.h"
 #include "policy/parity/parity_dump.h"
 #include "policy/pi05/config.h"
 #include "policy/pi05/param_count.h"
@@ -81,7 +82,7 @@ void RunForward(const ModelOptions& o) {
   pi05::Pi05Config cfg = pi05::LoadPi05Config(RepoPath(o.config));
   FS_CHECK(o.threads >= 1 && o.repeats >= 1 && o.warmup >= 0,
            "model forward: --threads and --repeats must be >= 1, --warmup >= 0");
-  torch::set_num_threads(o.threads);
+  engine::SetCpuThreads(o.threads);
   pi05::DeviceOptions dev = pi05::ParseDeviceOptions(o.device, o.dtype, "model forward");
   dev.engine = engine::ParseEngineOptions(o.engine, "model forward --engine");
   const bool cuda = dev.device.is_cuda();

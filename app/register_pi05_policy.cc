@@ -15,6 +15,7 @@
 #if defined(FORESIGHT_WITH_TRAIN)
 #include <torch/torch.h>
 
+#include "policy/engine/cpu_threads.h"
 #include "policy/train/checkpoint.h"
 
 namespace foresight::app {
@@ -25,7 +26,7 @@ std::unique_ptr<Policy> MakePi05FromCheckpoint(const YamlFields& f) {
   const std::string dir = f.Get<std::string>("checkpoint");
   const int threads = f.Get<int>("threads", 1);
   FS_CHECK(threads >= 1, f.Where("threads"), ": must be >= 1, got ", threads);
-  if (torch::get_num_threads() != threads) torch::set_num_threads(threads);
+  engine::SetCpuThreads(threads);
   try {
     return train::LoadTrainedPolicy(RepoPath(dir));
   } catch (const Error& e) {

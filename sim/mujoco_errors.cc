@@ -7,6 +7,7 @@
 #include <mutex>
 
 #include "core/error.h"
+#include "sim/mujoco_block_cache.h"
 
 namespace foresight::sim {
 namespace {
@@ -40,6 +41,7 @@ void InstallMujocoHandlers() {
   std::call_once(once, [] {
     mju_user_warning = &WarningHandler;
     mju_user_error = &ErrorHandler;
+    InstallMujocoBlockCache();
   });
 }
 

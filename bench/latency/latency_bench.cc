@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/paths.h"
+#include "policy/engine/cpu_threads.h"
 #include "policy/engine/device_timer.h"
 #include "policy/engine/engine.h"
 #include "policy/pi05/flow_matching.h"
@@ -190,7 +191,7 @@ LatencyReport RunLatencyBench(const LatencyBenchOptions& o) {
   const pi05::DeviceOptions dev = pi05::ParseDeviceOptions(o.device, "fp32", "bench latency");
   const bool cuda = dev.device.is_cuda();
   // CPU rows time one torch thread; on CUDA the host threads only feed the launches.
-  if (!cuda) torch::set_num_threads(o.threads);
+  if (!cuda) engine::SetCpuThreads(o.threads);
   const std::string dtype_name = o.dtype == "auto" ? (cuda ? "bf16" : "fp32") : o.dtype;
   const torch::ScalarType dtype =
       pi05::ParseDeviceOptions("cpu", dtype_name, "bench latency --dtype").dtype;

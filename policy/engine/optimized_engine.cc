@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "policy/engine/cpu_threads.h"
 #include "policy/engine/stages.h"
 #include "policy/engine/unrolled_expert.h"
 #include "policy/pi05/attention.h"
@@ -55,7 +56,7 @@ pi05::AttentionKernel Kernel(const EngineOptions& o) {
 
 OptimizedEngine::OptimizedEngine(pi05::Pi05Model model, const EngineOptions& opts)
     : model_(std::move(model)), opts_(opts), device_(model_->parameters().front().device()) {
-  if (opts_.cpu_threads > 0) torch::set_num_threads(opts_.cpu_threads);
+  if (opts_.cpu_threads > 0) SetCpuThreads(opts_.cpu_threads);
   text_scale_ = TextEmbedScale(*model_);
   if (opts_.cuda_graphs && device_.is_cuda()) {
     FS_CHECK(GraphStage::Supported(),

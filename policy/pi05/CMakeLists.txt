@@ -28,6 +28,7 @@ add_library(foresight_pi05
   pi05_policy.cc
   siglip.cc
   ../correction/correction.cc
+  ../engine/cpu_threads.cc
   ../engine/cpu_timer.cc
   ../engine/engine.cc
   ../engine/engine_options.cc

@@ -15,6 +15,7 @@
 #include "core/progress.h"
 #include "core/rng.h"
 #include "policy/correction/correction.h"
+#include "policy/engine/cpu_threads.h"
 #include "policy/pi05/flow_matching.h"
 #include "policy/pi05/init.h"
 #include "policy/pi05/pi05_model.h"
@@ -92,7 +93,7 @@ class Trainer {
  public:
   Trainer(const TrainConfig& cfg, const DemoSource& source, const RunOptions& opts)
       : cfg_(cfg), source_(source), opts_(opts), device_(PickDevice(cfg.device)) {
-    if (cfg_.torch_threads > 0) torch::set_num_threads(cfg_.torch_threads);
+    if (cfg_.torch_threads > 0) engine::SetCpuThreads(cfg_.torch_threads);
     out_dir_ = opts.out_dir.empty() ? RepoPath("results/train/" + cfg.run) : opts.out_dir;
     state_dir_ = opts.state_dir.empty() ? out_dir_ + "/state" : opts.state_dir;
     export_dir_ = opts.export_dir.empty() ? out_dir_ + "/checkpoint" : opts.export_dir;
