@@ -71,33 +71,22 @@ std::string Trim(std::string s) {
 constexpr char kBaseFnvKey[] = "foresight.base_model_fnv";
 constexpr int kMaxBaseDepth = 4;
 
-// Writes the module's tensors except those equal (after `cast`) to the base's, with the
-// format/layout metadata SaveModule writes.
+// Writes the module's tensors except those equal (after `cast`) to the base's.
 void SaveDeltaModule(const torch::nn::Module& module, const std::string& path,
                      const std::string& base_model, std::map<std::string, std::string> meta,
                      std::optional<weights::DType> cast) {
-  weights::TensorMap base = weights::TensorMap::Open(base_model);
-  std::vector<std::pair<std::string, at::Tensor>> keep;
-  int omitted = 0;
-  auto consider = [&](const std::string& name, const at::Tensor& value) {
-    at::Tensor t = value.detach().to(torch::kCPU);
-    if (cast && t.is_floating_point()) t = t.to(weights::ToScalarType(*cast));
+  const weights::TensorMap base = weights::TensorMap::Open(base_model);
+  auto differs = [&](const std::string& name, const at::Tensor& t) {
     if (base.Contains(name)) {
-      at::Tensor b = weights::ReadTensor(base.Find(name));
+      const at::Tensor b = weights::ReadTensor(base.Find(name));
       if (b.scalar_type() == t.scalar_type() && b.sizes() == t.sizes() && torch::equal(b, t)) {
-        ++omitted;
-        return;
+        return false;
       }
     }
-    keep.emplace_back(name, value);
+    return true;
   };
-  for (const auto& item : module.named_parameters(true)) consider(item.key(), item.value());
-  for (const auto& item : module.named_buffers(true)) consider(item.key(), item.value());
   meta[kBaseFnvKey] = FileFnv64(base_model);
-  meta["foresight.omitted_tensors"] = std::to_string(omitted);
-  meta["format"] = "pt";
-  meta[weights::kLayoutMetadataKey] = weights::LayoutName(weights::Layout::kForesight);
-  weights::WriteTorchSafetensors(path, keep, meta, cast);
+  weights::SaveModule(module, path, meta, cast, differs);
 }
 
 // Loads the model weights of `info`, first those of its base chain when it is a delta.

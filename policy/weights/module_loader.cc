@@ -149,12 +149,19 @@ LoadReport LoadCheckpoint(torch::nn::Module& module, const std::string& path,
 }
 
 void SaveModule(const torch::nn::Module& module, const std::string& path,
-                const std::map<std::string, std::string>& metadata, std::optional<DType> cast) {
+                const std::map<std::string, std::string>& metadata, std::optional<DType> cast,
+                const SaveFilter& keep) {
   std::vector<std::pair<std::string, at::Tensor>> tensors;
-  for (const auto& item : module.named_parameters(true))
-    tensors.emplace_back(item.key(), item.value());
-  for (const auto& item : module.named_buffers(true))
-    tensors.emplace_back(item.key(), item.value());
+  auto add = [&](const std::string& name, const at::Tensor& value) {
+    if (keep) {
+      at::Tensor written = value.detach().to(torch::kCPU);
+      if (cast && written.is_floating_point()) written = written.to(ToScalarType(*cast));
+      if (!keep(name, written)) return;
+    }
+    tensors.emplace_back(name, value);
+  };
+  for (const auto& item : module.named_parameters(true)) add(item.key(), item.value());
+  for (const auto& item : module.named_buffers(true)) add(item.key(), item.value());
   std::map<std::string, std::string> meta = metadata;
   meta["format"] = "pt";
   meta[kLayoutMetadataKey] = LayoutName(Layout::kForesight);

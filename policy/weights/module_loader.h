@@ -4,6 +4,7 @@
 
 #include <torch/nn/module.h>
 
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -30,12 +31,16 @@ LoadReport LoadCheckpoint(torch::nn::Module& module, const std::string& path,
                           std::optional<Layout> layout = std::nullopt,
                           const LoadOptions& options = {});
 
+// Decides whether SaveModule writes a tensor; it sees the name and the value as it would be
+// written (on the CPU, after the cast).
+using SaveFilter = std::function<bool(const std::string& name, const at::Tensor& written)>;
+
 // Writes the module's parameters and buffers under their own names (layout foresight), with
 // `metadata` plus format=pt and foresight.layout=foresight. Floating tensors are cast to `cast`
-// when given.
+// when given. With `keep`, only the tensors it accepts are written (delta checkpoints).
 void SaveModule(const torch::nn::Module& module, const std::string& path,
                 const std::map<std::string, std::string>& metadata = {},
-                std::optional<DType> cast = std::nullopt);
+                std::optional<DType> cast = std::nullopt, const SaveFilter& keep = nullptr);
 
 }  // namespace foresight::weights
 
