@@ -6,6 +6,8 @@
 #               BC and VLASH in parallel -> correction stages 1, 2 -> eval-correction), then runs
 #               the model check (CUDA tests, HF parity, bf16 timings) in the foreground;
 #   later calls: wait for the background stages, printing their progress.
+# FS_SKIP_MODEL_CHECK=1 leaves the model check out (the first call then waits too), for a short
+# device budget: the check's CUDA tests compete with demo generation for the cores.
 # The correction checkpoints are deltas against bc_small (policy/train/checkpoint.h), so each
 # file stays far below 16 MiB; ship them with base.txt pointing at the shipped BC checkpoint.
 # Every call copies what has finished into $OUT (at most 8 files a call, each < 16 MiB):
@@ -22,6 +24,7 @@ mkdir -p "$STATE" "$OUT"
 source scripts/gpu/env.sh
 left() { echo $((CALL_S - ($(date +%s) - T0))); }
 
+checked=0  # 1 when this call ran the model check (it used the call's time)
 if [ ! -f "$STATE/started" ]; then
   nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
   echo "cores: $(nproc)  git: $(git rev-parse --short HEAD 2>/dev/null || echo '?')"
@@ -35,12 +38,16 @@ if [ ! -f "$STATE/started" ]; then
   touch "$STATE/started"
   setsid nohup bash scripts/gpu/pipeline_bg.sh >"$STATE/bg.log" 2>&1 </dev/null &
   echo "background pipeline started (pid $!)"
-  mkdir -p "$OUT/model"
-  BUDGET_S=$(( $(left) - 30 )) OUT="$OUT/model" bash scripts/gpu/model_check.sh >/dev/null 2>&1
-  tail -25 "$OUT/model/gpu_model.md"
-  grep -E "rel|max" "$OUT/model/parity.md" | head -20
-  tail -3 "$STATE/bg.log"
-else
+  if [ "${FS_SKIP_MODEL_CHECK:-0}" != 1 ]; then
+    mkdir -p "$OUT/model"
+    BUDGET_S=$(( $(left) - 30 )) OUT="$OUT/model" bash scripts/gpu/model_check.sh >/dev/null 2>&1
+    tail -25 "$OUT/model/gpu_model.md"
+    grep -E "rel|max" "$OUT/model/parity.md" | head -20
+    tail -3 "$STATE/bg.log"
+    checked=1
+  fi
+fi
+if [ "$checked" = 0 ]; then
   # Wait for progress, leaving time to copy files back.
   while [ "$(left)" -gt 25 ] && [ ! -f "$STATE/all.done" ]; do
     sleep 20

@@ -2,7 +2,8 @@
 # Background half of scripts/gpu/pipeline.sh (started once, in its own process session, so it
 # outlives the device call that started it): demos -> BC || VLASH -> correction 1 -> 2 -> eval.
 # Stage time limits (minutes) come from the environment, sized so the whole chain fits one
-# 30-minute machine: FS_DEMO_MIN 7, FS_BC_MIN 7, FS_C1_MIN 3, FS_C2_MIN 3. Each training stage
+# 30-minute machine: FS_DEMO_MIN 7, FS_BC_MIN 7, FS_C1_MIN 3, FS_C2_MIN 3 (fractions allowed),
+# and FS_EVAL_S 120 for eval-correction (0 skips it). Each training stage
 # runs with --export-on-stop, so a stage cut by its limit still leaves its checkpoint.
 set -uo pipefail
 source scripts/gpu/env.sh
@@ -14,7 +15,7 @@ mkdir -p "$RUNS" "$DATA"
 stamp() { echo "[$(date -u +%T)] $*"; }
 
 stamp "demos"
-timeout --signal=INT "$(( ${FS_DEMO_MIN:-7} * 60 ))" \
+timeout --signal=INT "$(awk "BEGIN { print int(${FS_DEMO_MIN:-7} * 60) }")" \
   "$FS" demos --jobs 14 --out "$DATA" --give-up-after 8 >"$STATE/demos.txt" 2>&1
 tail -c 2000 "$STATE/demos.txt" | tr '\r' '\n' | tail -15
 find "$DATA" -name '*_demo.hdf5' | wc -l | xargs echo "demo files:"
@@ -42,7 +43,7 @@ train correction2_small "${FS_C2_MIN:-3}" correction --stage 2 \
   --set "init_from=$RUNS/correction1_small/checkpoint" \
   --set "export_base=$RUNS/bc_small/checkpoint"
 stamp "eval-correction"
-timeout 120 "$FS" train eval-correction --config configs/train/correction_stage2.yaml \
+[ "${FS_EVAL_S:-120}" -gt 0 ] && timeout "${FS_EVAL_S:-120}" "$FS" train eval-correction --config configs/train/correction_stage2.yaml \
   --set "data.paths=[$DATA]" --checkpoint "$RUNS/correction2_small/checkpoint" \
   --out "$STATE/correction_eval.md" 2>&1 | tail -20
 stamp "all done"
