@@ -28,6 +28,7 @@
 #include <Eigen/Dense>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -91,6 +92,10 @@ class ScriptedExpert {
  private:
   void PlanAtoms(const mjData* d);
   // `staging`: set the object down there on the table instead (to clear a drawer's path).
+  // The pull-out direction of the drawer `obj_pos` lies in (an object inside a cabinet's
+  // footprint, below its top), or nothing.
+  std::optional<Eigen::Vector3d> DrawerPullDirection(const mjData* d,
+                                                     const Eigen::Vector3d& obj_pos) const;
   void AddPickPlace(const mjData* d, const std::string& object, const Atom& atom,
                     const Eigen::Vector3d* staging = nullptr);
   // A free table spot near `object` outside the path of the drawer of `drawer_region`, when

@@ -32,6 +32,9 @@ using expert::YawForClosingAxis;
 
 namespace {
 
+// How far an object is slid toward the drawer front before it is lifted out.
+constexpr double kDrawerSlideOutM = 0.06;
+
 // A drawer's handle bar geom, "<cabinet>/<region>_handle".
 int HandleGeom(const TaskScene& scene, const std::string& region) {
   const std::string cab = InstanceOf(region);
@@ -99,6 +102,24 @@ bool ScriptedExpert::StagingSpot(const mjData* d, const std::string& object,
     }
   }
   return best < 1e8;
+}
+
+std::optional<Vector3d> ScriptedExpert::DrawerPullDirection(const mjData* d,
+                                                           const Vector3d& obj_pos) const {
+  const SceneIndex& index = scene_->index();
+  for (const auto& f : scene_->task().fixtures) {
+    if (f.category != "wooden_cabinet" && f.category != "white_cabinet") continue;
+    const int b = index.Entity(f.name).body_id;
+    const AssetInfo& info = GetAssetInfo(f.category);
+    const Vector3d q = V3(d->xpos + 3 * b);
+    const bool under_top = obj_pos[2] < q[2] + info.height_m - 0.02;
+    const bool over_footprint =
+        (obj_pos.head<2>() - q.head<2>()).norm() < info.horizontal_radius_m + 0.10;
+    if (under_top && over_footprint && obj_pos[2] > q[2] + 0.01) {
+      return Vector3d(-BodyAxis(d, b, 1));  // drawers pull out toward the cabinet's local -y
+    }
+  }
+  return std::nullopt;
 }
 
 void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, const Atom& atom,
@@ -327,6 +348,23 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     const Eigen::AngleAxisd turn(WrapPi(yaw - *grasp_hand_yaw), Vector3d::UnitZ());
     return Vector3d(goal - turn * *offset);
   };
+  // An object in an open drawer may sit partly under the cabinet's top: lifted straight up,
+  // its far rim catches under the panel and it slips out of the fingers (libero_spatial/4).
+  // It first slides toward the drawer front.
+  if (const std::optional<Vector3d> out = DrawerPullDirection(d, obj_pos0)) {
+    auto slide_start = std::make_shared<Vector3d>(Vector3d::Constant(NAN));
+    const Vector3d slide = kDrawerSlideOutM * *out + Vector3d(0, 0, 0.01);
+    auto slide_out = [slide_start, obj, object_target, slide](const mjData* d) {
+      if (std::isnan((*slide_start)[0])) *slide_start = V3(d->xpos + 3 * obj);
+      return object_target(d, Vector3d(*slide_start + slide));
+    };
+    segments_.push_back(Phase("lift: slide out", slide_out)
+                            .Yaw(yaw0)
+                            .Closed()
+                            .Clip(options_.fine_action)
+                            .Tol(0.01)
+                            .Steps(30));
+  }
   auto lift_start = std::make_shared<Vector3d>(Vector3d::Constant(NAN));
   auto lift = [lift_start, obj, object_target, carry_z](const mjData* d) {
     if (std::isnan((*lift_start)[0])) *lift_start = V3(d->xpos + 3 * obj);
