@@ -23,7 +23,7 @@ constexpr double kMaxSlack = 1.25;
 
 struct Cache {
   std::mutex mu;
-  std::unordered_map<void*, std::size_t> live;  // large blocks in use -> size
+  std::unordered_map<void*, std::size_t> live;    // large blocks in use -> size
   std::multimap<std::size_t, void*> free_blocks;  // size -> block
   MujocoBlockCacheStats stats;
 };

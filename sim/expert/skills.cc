@@ -105,7 +105,7 @@ bool ScriptedExpert::StagingSpot(const mjData* d, const std::string& object,
 }
 
 std::optional<Vector3d> ScriptedExpert::DrawerPullDirection(const mjData* d,
-                                                           const Vector3d& obj_pos) const {
+                                                            const Vector3d& obj_pos) const {
   const SceneIndex& index = scene_->index();
   for (const auto& f : scene_->task().fixtures) {
     if (f.category != "wooden_cabinet" && f.category != "white_cabinet") continue;
