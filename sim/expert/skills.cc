@@ -351,13 +351,10 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
   // An object in an open drawer may sit partly under the cabinet's top: lifted straight up,
   // its far rim catches under the panel and it slips out of the fingers (libero_spatial/4).
   // It first slides toward the drawer front.
+  const TargetFn object_pos = [obj](const mjData* d) { return V3(d->xpos + 3 * obj); };
   if (const std::optional<Vector3d> out = DrawerPullDirection(d, obj_pos0)) {
-    auto slide_start = std::make_shared<Vector3d>(Vector3d::Constant(NAN));
-    const Vector3d slide = kDrawerSlideOutM * *out + Vector3d(0, 0, 0.01);
-    auto slide_out = [slide_start, obj, object_target, slide](const mjData* d) {
-      if (std::isnan((*slide_start)[0])) *slide_start = V3(d->xpos + 3 * obj);
-      return object_target(d, Vector3d(*slide_start + slide));
-    };
+    const TargetFn slid = Offset(Latch(object_pos), kDrawerSlideOutM * *out + Vector3d(0, 0, 0.01));
+    auto slide_out = [slid, object_target](const mjData* d) { return object_target(d, slid(d)); };
     segments_.push_back(Phase("lift: slide out", slide_out)
                             .Yaw(yaw0)
                             .Closed()
@@ -365,10 +362,10 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
                             .Tol(0.01)
                             .Steps(30));
   }
-  auto lift_start = std::make_shared<Vector3d>(Vector3d::Constant(NAN));
-  auto lift = [lift_start, obj, object_target, carry_z](const mjData* d) {
-    if (std::isnan((*lift_start)[0])) *lift_start = V3(d->xpos + 3 * obj);
-    return object_target(d, Vector3d((*lift_start)[0], (*lift_start)[1], carry_z));
+  const TargetFn lift_start = Latch(object_pos);
+  auto lift = [lift_start, object_target, carry_z](const mjData* d) {
+    const Vector3d start = lift_start(d);
+    return object_target(d, Vector3d(start[0], start[1], carry_z));
   };
   segments_.push_back(Phase("lift", lift).Yaw(yaw0).Closed().Tol(0.02).Steps(50));
 
