@@ -74,11 +74,8 @@ void CachedFree(void* p) {
 }  // namespace
 
 void InstallMujocoBlockCache() {
-  static std::once_flag once;
-  std::call_once(once, [] {
-    mju_user_malloc = &CachedMalloc;
-    mju_user_free = &CachedFree;
-  });
+  mju_user_malloc = &CachedMalloc;
+  mju_user_free = &CachedFree;
 }
 
 MujocoBlockCacheStats GetMujocoBlockCacheStats() {

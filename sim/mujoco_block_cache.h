@@ -24,8 +24,8 @@ inline constexpr std::size_t kMinCachedBytes = std::size_t{4} << 20;
 // Held at most (free blocks only); beyond it freed blocks go back to the system.
 inline constexpr std::size_t kMaxCachedBytes = std::size_t{1} << 30;
 
-// Sets mju_user_malloc / mju_user_free. Idempotent and thread-safe; InstallMujocoHandlers()
-// calls it, before the first model is compiled.
+// Sets mju_user_malloc / mju_user_free. Called only from InstallMujocoHandlers(), inside its
+// call_once, before the first model is compiled: use that.
 void InstallMujocoBlockCache();
 
 MujocoBlockCacheStats GetMujocoBlockCacheStats();
