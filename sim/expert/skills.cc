@@ -66,7 +66,8 @@ bool ScriptedExpert::StagingSpot(const mjData* d, const std::string& object,
   const Eigen::Vector2d side = BodyAxis(d, cab_body, 0).head<2>().normalized();
   const Vector3d h = V3(d->geom_xpos + 3 * HandleGeom(*scene_, drawer_region));
   const Vector3d p = V3(d->xpos + 3 * index.Entity(object).body_id);
-  const AssetInfo& info = GetAssetInfo(index.CategoryOf(object));
+  const std::string category = index.CategoryOf(object);
+  const AssetInfo& info = GetAssetInfo(category);
   // Drawer bottom 2.7 cm below its handle: a drawer above the object's top is no roof.
   if (h[2] - 0.027 < p[2] || h[2] - 0.027 > p[2] + info.height_m + 0.15) return false;
   // Distance from the open drawer's outside part (from the carcass front to the handle).
