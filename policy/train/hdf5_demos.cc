@@ -17,7 +17,8 @@ namespace foresight::train {
 
 namespace {
 
-// The HDF5 library is not thread-safe in Debian's default build: one global lock around it.
+// Debian's HDF5 is built thread-safe (one library-wide lock); this lock keeps a whole file read
+// in one piece so the loader threads do not interleave their many small calls.
 std::mutex& Hdf5Mutex() {
   static std::mutex mu;
   return mu;

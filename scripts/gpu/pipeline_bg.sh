@@ -3,8 +3,11 @@
 # outlives the device call that started it): demos -> BC || VLASH -> correction 1 -> 2 -> eval.
 # Stage time limits (minutes) come from the environment, sized so the whole chain fits one
 # 30-minute machine: FS_DEMO_MIN 7, FS_BC_MIN 7, FS_C1_MIN 3, FS_C2_MIN 3 (fractions allowed),
-# and FS_EVAL_S 120 for eval-correction (0 skips it). Each training stage
-# runs with --export-on-stop, so a stage cut by its limit still leaves its checkpoint.
+# FS_EVAL_S 120 for eval-correction (0 skips it), and FS_DEMO_PER_TASK 50. A task's demos land
+# in its file only when all of them are done (a stage cut by its limit loses the unfinished
+# tasks), so a short budget wants fewer demos per task over all 40 tasks, not 50 over a few.
+# Each training stage runs with --export-on-stop, so a stage cut by its limit still leaves its
+# checkpoint.
 set -uo pipefail
 source scripts/gpu/env.sh
 STATE=/tmp/fspipe
@@ -16,7 +19,8 @@ stamp() { echo "[$(date -u +%T)] $*"; }
 
 stamp "demos"
 timeout --signal=INT "$(awk "BEGIN { print int(${FS_DEMO_MIN:-7} * 60) }")" \
-  "$FS" demos --jobs 14 --out "$DATA" --give-up-after 8 >"$STATE/demos.txt" 2>&1
+  "$FS" demos --jobs 14 --per-task "${FS_DEMO_PER_TASK:-50}" --out "$DATA" --give-up-after 8 \
+  >"$STATE/demos.txt" 2>&1
 tail -c 2000 "$STATE/demos.txt" | tr '\r' '\n' | tail -15
 find "$DATA" -name '*_demo.hdf5' | wc -l | xargs echo "demo files:"
 du -sh "$DATA"

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <thread>
+#include <vector>
 
 #include "core/error.h"
 
@@ -73,6 +75,29 @@ TEST(DemoFile, RoundTripIsExact) {
   EXPECT_TRUE(r.Read("demo_0") == demos[0]);
   EXPECT_TRUE(r.Read("demo_1") == demos[1]);
   EXPECT_THROW(r.Read("demo_2"), Error);
+  fs::remove_all(dir);
+}
+
+// `foresight demos --jobs N` writes and merges files from N threads at once.
+TEST(DemoFile, ConcurrentWritersAndReadersRoundTrip) {
+  const fs::path dir = TempDir("concurrent");
+  constexpr int kThreads = 16, kFilesPerThread = 10;
+  std::vector<std::thread> threads;
+  std::vector<int> mismatches(kThreads, 0);
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < kFilesPerThread; ++i) {
+        const int seed = t * 100 + i;
+        const std::string path = (dir / ("f" + std::to_string(seed) + ".hdf5")).string();
+        const DemoEpisode demo = MakeDemo(20, 24, seed);
+        WriteDemoFile(path, MakeInfo(), {demo, demo});
+        DemoReader r(path);
+        for (const std::string& name : r.demos()) mismatches[t] += !(r.Read(name) == demo);
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < kThreads; ++t) EXPECT_EQ(mismatches[t], 0) << "thread " << t;
   fs::remove_all(dir);
 }
 
