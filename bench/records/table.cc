@@ -109,34 +109,49 @@ std::string MethodColumn(const EpisodeRecord& rec) {
 std::string RenderTableMarkdown(const std::vector<EpisodeRecord>& records,
                                 const TableOptions& opt) {
   const TableModel m = Build(records, opt);
+  // Sync has no Δ: it gets its own column per suite, filled in the Sync row only, so its value
+  // never sits under a method's header.
+  const bool has_sync = !m.sync.empty();
+  auto sync_cell = [&](const std::string& suite) {
+    auto it = m.sync.find(suite);
+    return MdCell(it == m.sync.end() ? nullptr : &it->second, opt);
+  };
   std::ostringstream os;
   os << "| Δ |";
   for (const auto& s : m.suites) {
+    if (has_sync) os << " " << s << " Sync |";
     for (const auto& c : m.columns) os << " " << s << " " << Label(c, opt) << " |";
   }
   os << "\n|---|";
-  for (size_t i = 0; i < m.suites.size() * m.columns.size(); ++i) os << "---|";
+  const size_t per_suite = m.columns.size() + (has_sync ? 1 : 0);
+  for (size_t i = 0; i < m.suites.size() * per_suite; ++i) os << "---|";
   os << "\n";
-  if (!m.sync.empty()) {
+  if (has_sync) {
     os << "| Sync |";
     for (const auto& s : m.suites) {
-      auto it = m.sync.find(s);
-      for (size_t k = 0; k < m.columns.size(); ++k) {
-        os << " " << (k == 0 ? MdCell(it == m.sync.end() ? nullptr : &it->second, opt) : "")
-           << " |";
-      }
+      os << " " << sync_cell(s) << " |";
+      for (size_t k = 0; k < m.columns.size(); ++k) os << "  |";
     }
     os << "\n";
   }
   for (int d : m.deltas) {
     os << "| " << d << " |";
     for (const auto& s : m.suites) {
+      if (has_sync) os << "  |";
       for (const auto& c : m.columns) os << " " << MdCell(m.Cell(s, c, d), opt) << " |";
     }
     os << "\n";
   }
   os << "| Avg |";
   for (const auto& s : m.suites) {
+    if (has_sync) {
+      auto it = m.sync.find(s);
+      os << " "
+         << (it == m.sync.end() || it->second.episodes == 0
+                 ? "-"
+                 : Fmt("%.1f", 100.0 * it->second.rate()))
+         << " |";
+    }
     for (const auto& c : m.columns) {
       double mean;
       TableCell pooled;

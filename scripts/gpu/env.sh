@@ -14,6 +14,9 @@ export PKG_CONFIG_SYSROOT_DIR="$FS_DEPS"
 FS_TORCH_PREFIX="$(python3 -c 'import torch;print(torch.utils.cmake_prefix_path)')"
 export CMAKE_PREFIX_PATH="$FS_DEPS/usr:$FS_DEPS/usr/lib/x86_64-linux-gnu/cmake:$FS_DEPS/usr/share:$FS_TORCH_PREFIX"
 export OMP_WAIT_POLICY=passive
+# As scripts/env.sh: one llvmpipe render thread per OSMesa context, glibc keeps big blocks.
+export LP_NUM_THREADS=1
+export GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=536870912
 # MuJoCo's CMake config asks for OpenGL although libmujoco loads GL itself; satisfy the check
 # with the carried headers and OSMesa (nothing links libGL).
 FS_GL_ARGS=(-DOPENGL_opengl_LIBRARY="$FS_DEPS/usr/lib/x86_64-linux-gnu/libOSMesa.so.8"

@@ -18,9 +18,17 @@ mkdir -p "$RUNS" "$DATA"
 stamp() { echo "[$(date -u +%T)] $*"; }
 
 stamp "demos"
-timeout --signal=INT "$(awk "BEGIN { print int(${FS_DEMO_MIN:-7} * 60) }")" \
-  "$FS" demos --jobs 14 --per-task "${FS_DEMO_PER_TASK:-50}" --out "$DATA" --give-up-after 8 \
-  >"$STATE/demos.txt" 2>&1
+# `foresight demos` resumes from its per-attempt files, so a crash (a SIGSEGV once cut a run at
+# ~450 demos with 14 jobs, not reproduced on 2 cores) costs one attempt per job, not the stage.
+demo_end=$(( $(date +%s) + $(awk "BEGIN { print int(${FS_DEMO_MIN:-7} * 60) }") ))
+while [ $(( demo_end - $(date +%s) )) -gt 10 ]; do
+  timeout --signal=INT $(( demo_end - $(date +%s) )) \
+    "$FS" demos --jobs 14 --per-task "${FS_DEMO_PER_TASK:-50}" --out "$DATA" --give-up-after 8 \
+    >>"$STATE/demos.txt" 2>&1
+  rc=$?
+  [ "$rc" -lt 128 ] || [ "$rc" = 124 ] && break  # done, gave up on some tasks, or out of time
+  stamp "demos exited with $rc; resuming"
+done
 tail -c 2000 "$STATE/demos.txt" | tr '\r' '\n' | tail -15
 find "$DATA" -name '*_demo.hdf5' | wc -l | xargs echo "demo files:"
 du -sh "$DATA"

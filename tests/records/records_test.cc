@@ -215,14 +215,24 @@ TEST(Table, MarkdownHasTable1Shape) {
   opt.methods = {"vlash", "rtc"};
   const std::string md = RenderTableMarkdown(SampleRecords(), opt);
   const std::string expected =
-      "| Δ | spatial VLASH | spatial RTC | goal VLASH | goal RTC |\n"
-      "|---|---|---|---|---|\n"
-      "| Sync | 75.0 (4) |  | 100.0 (2) |  |\n"
-      "| 1 | 50.0 (2) | 100.0 (2) | 100.0 (2) | 100.0 (2) |\n"
-      "| 5 | 50.0 (2) | 100.0 (2) | 0.0 (2) | 0.0 (2) |\n"
-      "| Avg | 50.0 | 100.0 | 50.0 | 50.0 |\n"
+      "| Δ | spatial Sync | spatial VLASH | spatial RTC | goal Sync | goal VLASH | goal RTC |\n"
+      "|---|---|---|---|---|---|---|\n"
+      "| Sync | 75.0 (4) |  |  | 100.0 (2) |  |  |\n"
+      "| 1 |  | 50.0 (2) | 100.0 (2) |  | 100.0 (2) | 100.0 (2) |\n"
+      "| 5 |  | 50.0 (2) | 100.0 (2) |  | 0.0 (2) | 0.0 (2) |\n"
+      "| Avg | 75.0 | 50.0 | 100.0 | 100.0 | 50.0 | 50.0 |\n"
       "\nSuccess rate in %; (n) = episodes per cell.\n";
   EXPECT_EQ(md, expected);
+}
+
+TEST(Table, SyncOnlyRunStillShowsItsRates) {
+  std::vector<EpisodeRecord> v;
+  for (int i = 0; i < 4; ++i) v.push_back(Rec("spatial", "sync", 0, i == 0, i));
+  TableOptions opt;
+  opt.methods = {"vlash", "rtc"};
+  EXPECT_EQ(RenderTableMarkdown(v, opt),
+            "| Δ | spatial Sync |\n|---|---|\n| Sync | 25.0 (4) |\n| Avg | 25.0 |\n"
+            "\nSuccess rate in %; (n) = episodes per cell.\n");
 }
 
 TEST(Table, CsvRowsWithWilsonAndThetaColumns) {
