@@ -6,23 +6,16 @@
 #include <cstring>
 #include <filesystem>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
 #include "core/error.h"
+#include "core/hdf5_lock.h"
 #include "policy/train/demo_source.h"
 
 namespace foresight::train {
 
 namespace {
-
-// Debian's HDF5 is built thread-safe (one library-wide lock); this lock keeps a whole file read
-// in one piece so the loader threads do not interleave their many small calls.
-std::mutex& Hdf5Mutex() {
-  static std::mutex mu;
-  return mu;
-}
 
 class H5File {
  public:
@@ -119,8 +112,9 @@ std::string Instruction(const H5File& f) {
     } catch (const std::exception&) {
     }
   }
-  throw Error(StrCat(f.path(), ": no language instruction (attribute 'language_instruction' or "
-                               "problem_info.language_instruction on data/ or /)"));
+  throw Error(StrCat(f.path(),
+                     ": no language instruction (attribute 'language_instruction' or "
+                     "problem_info.language_instruction on data/ or /)"));
 }
 
 std::vector<ImageU8> ReadImages(const H5File& f, const std::string& name, bool flip, int frames) {
@@ -152,8 +146,9 @@ std::vector<ImageU8> ReadImages(const H5File& f, const std::string& name, bool f
 std::vector<double> ReadMatrix(const H5File& f, const std::string& name, int rows, int cols) {
   std::vector<double> v;
   auto dims = ReadDataset(f, name, H5T_NATIVE_DOUBLE, v);
-  FS_CHECK(dims.size() == 2 && static_cast<int>(dims[0]) == rows && static_cast<int>(dims[1]) == cols,
-           f.path(), ": dataset '", name, "' must be ", rows, " x ", cols);
+  FS_CHECK(
+      dims.size() == 2 && static_cast<int>(dims[0]) == rows && static_cast<int>(dims[1]) == cols,
+      f.path(), ": dataset '", name, "' must be ", rows, " x ", cols);
   return v;
 }
 
@@ -173,7 +168,8 @@ std::vector<DemoEpisode> ReadFile(const std::string& path, int max_episodes) {
   const std::string instruction = Instruction(f);
   const bool flip = ReadStringAttr(f, "data", "image_origin") == "bottom";
   std::string stem = std::filesystem::path(path).stem().string();
-  if (stem.size() > 5 && stem.compare(stem.size() - 5, 5, "_demo") == 0) stem.resize(stem.size() - 5);
+  if (stem.size() > 5 && stem.compare(stem.size() - 5, 5, "_demo") == 0)
+    stem.resize(stem.size() - 5);
   std::vector<DemoEpisode> out;
   for (const auto& n : names) {
     const std::string g = "data/" + n;

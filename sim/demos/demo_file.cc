@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <mutex>
 
 #include "core/error.h"
+#include "core/hdf5_lock.h"
 
 namespace foresight::sim {
 namespace {
@@ -145,6 +147,7 @@ bool DemoFileInfo::operator==(const DemoFileInfo& o) const {
 
 DemoFileWriter::DemoFileWriter(const std::string& path, const DemoFileInfo& info)
     : path_(path), tmp_(path + ".tmp") {
+  const std::lock_guard<std::mutex> lock(Hdf5Mutex());
   SilenceHdf5();
   const auto parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
@@ -165,6 +168,7 @@ DemoFileWriter::DemoFileWriter(const std::string& path, const DemoFileInfo& info
 }
 
 DemoFileWriter::~DemoFileWriter() {
+  const std::lock_guard<std::mutex> lock(Hdf5Mutex());
   if (data_ >= 0) H5Gclose(data_);
   if (file_ >= 0) H5Fclose(file_);
   if (!finished_) {
@@ -174,6 +178,7 @@ DemoFileWriter::~DemoFileWriter() {
 }
 
 void DemoFileWriter::Append(const DemoEpisode& e) {
+  const std::lock_guard<std::mutex> lock(Hdf5Mutex());
   FS_CHECK(!finished_, path_, ": Append after Finish");
   const int n = e.num_samples;
   const size_t img = static_cast<size_t>(n) * e.image_size * e.image_size * 3;
@@ -213,6 +218,7 @@ void DemoFileWriter::Append(const DemoEpisode& e) {
 }
 
 void DemoFileWriter::Finish() {
+  const std::lock_guard<std::mutex> lock(Hdf5Mutex());
   FS_CHECK(!finished_, path_, ": Finish called twice");
   WriteIntAttr(data_, "total", total_);
   WriteIntAttr(data_, "num_demos", count_);
@@ -233,6 +239,7 @@ void WriteDemoFile(const std::string& path, const DemoFileInfo& info,
 }
 
 DemoReader::DemoReader(const std::string& path) : path_(path) {
+  const std::lock_guard<std::mutex> lock(Hdf5Mutex());
   SilenceHdf5();
   FS_CHECK(std::filesystem::exists(path), path, ": demo file not found");
   FS_CHECK(H5Fis_hdf5(path.c_str()) > 0, path, ": not an HDF5 file (corrupt or truncated?)");
@@ -277,10 +284,12 @@ DemoReader::DemoReader(const std::string& path) : path_(path) {
 }
 
 DemoReader::~DemoReader() {
+  const std::lock_guard<std::mutex> lock(Hdf5Mutex());
   if (file_ >= 0) H5Fclose(file_);
 }
 
 DemoEpisode DemoReader::Read(const std::string& demo) const {
+  const std::lock_guard<std::mutex> lock(Hdf5Mutex());
   FS_CHECK(std::find(demos_.begin(), demos_.end(), demo) != demos_.end(), path_,
            ": no demo named '", demo, "'");
   const std::string where = path_ + ":/data/" + demo;

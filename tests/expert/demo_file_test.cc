@@ -78,7 +78,7 @@ TEST(DemoFile, RoundTripIsExact) {
   fs::remove_all(dir);
 }
 
-// `foresight demos --jobs N` writes and merges files from N threads at once.
+// `foresight demos --jobs N` writes and merges files from N threads at once (core/hdf5_lock.h).
 TEST(DemoFile, ConcurrentWritersAndReadersRoundTrip) {
   const fs::path dir = TempDir("concurrent");
   constexpr int kThreads = 16, kFilesPerThread = 10;

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <thread>
+#include <vector>
 
 #include "core/error.h"
 #include "sim/robot_xml.h"
@@ -60,6 +62,37 @@ TEST_F(ModelTest, SceneWithoutRobotIsRejected) {
   });
   EXPECT_THAT(msg, HasSubstr("bare"));
   EXPECT_THAT(msg, HasSubstr("robot0/joint1"));
+}
+
+// mj_loadXML keeps the last parsed model in a global that each load frees (mj_freeLastXML):
+// concurrent loads freed it twice. `foresight demos --jobs 14` crashed within seconds of every
+// start on a 16-core machine until loads took one lock.
+TEST_F(ModelTest, ConcurrentLoadsAreSafe) {
+  const std::string xml = ComposeSceneXml(SceneXmlOptions{}, {});
+  constexpr int kThreads = 8, kLoads = 6;
+  std::vector<int> loaded(kThreads, 0), rejected(kThreads, 0);
+  std::vector<std::thread> threads;
+  for (int t = 0; t < kThreads; ++t) {
+    threads.emplace_back([&, t] {
+      for (int i = 0; i < kLoads; ++i) {
+        loaded[t] += Model::FromXmlString(xml, "scene")->raw()->nq > 0;
+        // A model without the robot compiles in microseconds: many loads end at once.
+        for (int k = 0; k < 20; ++k) {
+          rejected[t] += !ErrorOf([] {
+                            Model::FromXmlString(
+                                "<mujoco><worldbody><geom size=\"1 1 1\" type=\"plane\"/>"
+                                "</worldbody></mujoco>",
+                                "bare");
+                          }).empty();
+        }
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (int t = 0; t < kThreads; ++t) {
+    EXPECT_EQ(loaded[t], kLoads);
+    EXPECT_EQ(rejected[t], 20 * kLoads);
+  }
 }
 
 TEST_F(ModelTest, IdLookups) {
