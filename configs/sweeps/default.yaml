@@ -4,8 +4,13 @@
 name: default
 seed: 0
 control_hz: 20
-# The scripted fake policy until the pi0.5 checkpoints land; then: {name: pi05, config: {...}}
-policy: {name: scripted}
+# pi0.5 small trained here (checkpoints/README.md): BC for sync, naive async and RTC; VLASH and
+# the foresight methods get their own fine-tunes.
+policy: {name: pi05, config: {checkpoint: checkpoints/base_small}}
+method_policies:
+  vlash: {name: pi05, config: {checkpoint: checkpoints/vlash_small}}
+  foresight: {name: pi05, config: {checkpoint: checkpoints/foresight_small}}
+  foresight_sched: {name: pi05, config: {checkpoint: checkpoints/foresight_small}}
 suites: [libero_spatial, libero_object, libero_goal, libero_10]
 tasks: [0, 1]
 init_states: 2

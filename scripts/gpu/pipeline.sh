@@ -70,7 +70,8 @@ for run in bc_small vlash_small correction2_small; do
   d=build-gpu/train-runs/$run
   [ -f "$STATE/$run.done" ] || continue
   if ! grep -qxF "$run.meta.tar" "$STATE/sent"; then
-    tar -cf "$STATE/$run.meta.tar" -C "$d" log.csv $(cd "$d" && ls loss.png 2>/dev/null) \
+    tar -cf "$STATE/$run.meta.tar" -C "$STATE" demo_files.txt \
+      -C "$d" log.csv $(cd "$d" && ls loss.png 2>/dev/null) \
       -C checkpoint $(cd "$d/checkpoint" && ls | grep -v safetensors)
   fi
   send "$d/checkpoint/model.safetensors" "$run.model.safetensors"

@@ -30,7 +30,8 @@ while [ $(( demo_end - $(date +%s) )) -gt 10 ]; do
   stamp "demos exited with $rc; resuming"
 done
 tail -c 2000 "$STATE/demos.txt" | tr '\r' '\n' | tail -15
-find "$DATA" -name '*_demo.hdf5' | wc -l | xargs echo "demo files:"
+find "$DATA" -name '*_demo.hdf5' | sort | sed "s|^$DATA/||" >"$STATE/demo_files.txt"
+echo "demo files: $(wc -l <"$STATE/demo_files.txt")"
 du -sh "$DATA"
 touch "$STATE/demos.done"
 
