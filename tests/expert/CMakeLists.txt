@@ -12,3 +12,6 @@ foresight_add_test(expert_solves_test
   SOURCES expert_solves_test.cc
   LIBS foresight_expert
   LABELS slow)
+foresight_add_test(future_state_calibration_test
+  SOURCES future_state_calibration_test.cc
+  LIBS foresight_expert foresight_schedulers)

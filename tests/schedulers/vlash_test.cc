@@ -9,6 +9,9 @@
 namespace foresight::testing {
 namespace {
 
+// The controller's nominal scaling: round numbers for the arithmetic below.
+constexpr FutureStateConfig kNominal{0.05, 0.5};
+
 TEST(FutureState, NoActionsLeavesStateUnchanged) {
   const Proprio q{0.1, 0.2, 0.3, 1.0, -2.0, 0.5, 0.03, 0.02};
   EXPECT_EQ(EstimateFutureProprio(q, {}), q);
@@ -17,7 +20,7 @@ TEST(FutureState, NoActionsLeavesStateUnchanged) {
 TEST(FutureState, PositionSumsClippedDeltasFingersUnchanged) {
   const Proprio q{0.1, 0.2, 0.3, 0, 0, 0, 0.03, 0.02};
   const ActionChunk a = {{1, -0.5, 0, 0, 0, 0, 1}, {2.0, 0, -3.0, 0, 0, 0, 1}};
-  const Proprio f = EstimateFutureProprio(q, a);
+  const Proprio f = EstimateFutureProprio(q, a, kNominal);
   EXPECT_NEAR(f[0], 0.1 + 0.05 + 0.05, 1e-12);  // 2.0 is clipped to 1
   EXPECT_NEAR(f[1], 0.2 - 0.025, 1e-12);
   EXPECT_NEAR(f[2], 0.3 - 0.05, 1e-12);
@@ -29,12 +32,12 @@ TEST(FutureState, RotationsComposeInTheWorldFrame) {
   // about one axis the angles add: 0.3 + 2 * 0.5 * 0.4
   const Proprio q{0, 0, 0, 0, 0, 0.3, 0, 0};
   const ActionChunk a = {{0, 0, 0, 0, 0, 0.4, 0}, {0, 0, 0, 0, 0, 0.4, 0}};
-  const Proprio f = EstimateFutureProprio(q, a);
+  const Proprio f = EstimateFutureProprio(q, a, kNominal);
   EXPECT_NEAR(f[3], 0.0, 1e-12);
   EXPECT_NEAR(f[5], 0.7, 1e-12);
   // world-frame order: R = Rx(0.5) * Rz(pi/2) maps the body x axis to Rx(0.5) * y
   const Proprio q2{0, 0, 0, 0, 0, M_PI / 2, 0, 0};
-  const Proprio f2 = EstimateFutureProprio(q2, {{0, 0, 0, 1, 0, 0, 0}});
+  const Proprio f2 = EstimateFutureProprio(q2, {{0, 0, 0, 1, 0, 0, 0}}, kNominal);
   const double r[3] = {f2[3], f2[4], f2[5]};
   const double angle = std::sqrt(r[0] * r[0] + r[1] * r[1] + r[2] * r[2]);
   const double k[3] = {r[0] / angle, r[1] / angle, r[2] / angle};
