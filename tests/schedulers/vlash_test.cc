@@ -28,6 +28,17 @@ TEST(FutureState, PositionSumsClippedDeltasFingersUnchanged) {
   EXPECT_EQ(f[7], 0.02);
 }
 
+// Observations carry robosuite's axis-angle (angle 2 acos(w), up to 2 pi); near pi (gripper
+// down) the estimate must keep that representation, not jump to the shorter rotation's.
+TEST(FutureState, KeepsTheObservationsAxisAngleRepresentation) {
+  const Proprio q{0, 0, 0, 0.3, -3.4, 0.1, 0, 0};  // angle ~3.42 > pi
+  const ActionChunk still = {{0, 0, 0, 0, 0, 0, 1}, {0, 0, 0, 0, 0, 0, 1}};
+  const Proprio f = EstimateFutureProprio(q, still);
+  for (int k = 3; k < 6; ++k) EXPECT_NEAR(f[k], q[k], 1e-9) << k;
+  const Proprio g = EstimateFutureProprio(q, {{0, 0, 0, 0, 0.05, 0, 1}});
+  EXPECT_NEAR(g[4], q[4] + 0.05 * FutureStateConfig{}.rot_scale_rad, 1e-3);
+}
+
 TEST(FutureState, RotationsComposeInTheWorldFrame) {
   // about one axis the angles add: 0.3 + 2 * 0.5 * 0.4
   const Proprio q{0, 0, 0, 0, 0, 0.3, 0, 0};

@@ -28,9 +28,10 @@ Quat Mul(const Quat& a, const Quat& b) {
 std::array<double, 3> ToAxisAngle(Quat q) {
   const double n = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   for (double& v : q) v /= n;
-  if (q[0] < 0) {
-    for (double& v : q) v = -v;  // the shorter rotation, angle in [0, pi]
-  }
+  // No flip to w >= 0: the observation writes robosuite's 2 acos(w) (angles up to 2 pi, sign as
+  // MuJoCo's quaternion has it), and a gripper pointing down sits near pi, where the shorter
+  // rotation would flip the axis. Mul(dq, q_now) stays in q_now's hemisphere, so the estimate
+  // keeps the observation's representation, the one the model was trained on.
   const double s = std::sqrt(q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
   if (s < 1e-12) return {2 * q[1], 2 * q[2], 2 * q[3]};
   const double angle = 2.0 * std::atan2(s, q[0]);
