@@ -1,16 +1,30 @@
 # Resolved sweep config (every default explicit); rerun with
-#   foresight eval --config /work/wt/runner/results/default/config.resolved.yaml
-# source config: /work/wt/runner/configs/sweeps/default.yaml
-# git revision: 9f6493d41668
+#   foresight eval --config /work/main/out/default/config.resolved.yaml
+# source config: /work/main/configs/sweeps/default.yaml
+# git revision: eb0f1c03d512-dirty
 # machine: vm, 2 cores, Linux 6.18.44-fc-v1607 x86_64
-# started: 2026-12-13T11:49:48Z
+# started: 2026-12-13T21:27:54Z
 name: default
 seed: 0
 control_hz: 20
 max_policy_steps: 0
 policy:
-  name: scripted
-  config: {}
+  name: pi05
+  config:
+    checkpoint: checkpoints/base_small
+method_policies:
+  foresight:
+    name: pi05
+    config:
+      checkpoint: checkpoints/foresight_small
+  foresight_sched:
+    name: pi05
+    config:
+      checkpoint: checkpoints/foresight_small
+  vlash:
+    name: pi05
+    config:
+      checkpoint: checkpoints/vlash_small
 suites: [libero_spatial, libero_object, libero_goal, libero_10]
 tasks: [0, 1]
 init_states: [0, 1]
