@@ -1,0 +1,78 @@
+// The checkpoints the default sweep runs (checkpoints/) load with today's model code and infer:
+// a model or loader change that breaks them fails here, not in a user's main job.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "core/paths.h"
+#include "policy/train/checkpoint.h"
+
+namespace foresight::train {
+namespace {
+
+Observation GreyObservation() {
+  Observation o;
+  for (ImageU8* im : {&o.agentview, &o.wrist}) {
+    im->width = im->height = 128;
+    im->pixels.assign(128 * 128 * 3, 0);
+    for (size_t i = 0; i < im->pixels.size(); ++i)
+      im->pixels[i] = static_cast<std::uint8_t>(i % 251);
+  }
+  o.proprio = {0.0, 0.0, 1.0, 3.1, 0.0, 0.0, 0.04, -0.04};
+  return o;
+}
+
+void ExpectSaneChunk(const ActionChunk& chunk, int chunk_len, const std::string& what) {
+  ASSERT_EQ(static_cast<int>(chunk.size()), chunk_len) << what;
+  for (const Action& a : chunk) {
+    for (double v : a) {
+      EXPECT_TRUE(std::isfinite(v)) << what;
+      EXPECT_LE(std::abs(v), 5.0) << what;  // denormalised LIBERO actions live in [-1, 1]
+    }
+  }
+}
+
+const char* kPrompt =
+    "pick up the black bowl between the plate and the ramekin and place it on the plate";
+
+TEST(ShippedCheckpoints, BaseLoadsAndInfers) {
+  auto policy = LoadTrainedPolicy(RepoPath("checkpoints/base_small"));
+  const PolicyCapabilities caps = policy->capabilities();
+  EXPECT_FALSE(caps.state_conditioning);
+  EXPECT_FALSE(caps.future_correction);
+  auto prefix = policy->EncodePrefix(GreyObservation(), kPrompt);
+  DenoiseRequest req;
+  req.noise_seed = 7;
+  const ActionChunk a = policy->Denoise(*prefix, req);
+  ExpectSaneChunk(a, caps.chunk_len, "base");
+  EXPECT_EQ(a, policy->Denoise(*prefix, req)) << "same seed, same prefix: same actions";
+}
+
+TEST(ShippedCheckpoints, VlashTakesAState) {
+  auto policy = LoadTrainedPolicy(RepoPath("checkpoints/vlash_small"));
+  ASSERT_TRUE(policy->capabilities().state_conditioning);
+  const Observation o = GreyObservation();
+  auto prefix = policy->EncodePrefix(o, kPrompt);
+  DenoiseRequest req;
+  req.state = &o.proprio;
+  ExpectSaneChunk(policy->Denoise(*prefix, req), policy->capabilities().chunk_len, "vlash");
+}
+
+TEST(ShippedCheckpoints, ForesightDeltaLoadsOnItsBaseAndPredicts) {
+  auto policy = LoadTrainedPolicy(RepoPath("checkpoints/foresight_small"));
+  const PolicyCapabilities caps = policy->capabilities();
+  ASSERT_TRUE(caps.future_correction);
+  const Observation o = GreyObservation();
+  auto prefix = policy->EncodePrefix(o, kPrompt);
+  const ActionChunk committed(3, Action{0.1, 0.0, -0.1, 0.0, 0.0, 0.0, -1.0});
+  FuturePrediction f = policy->PredictFuture(*prefix, o.proprio, committed);
+  ASSERT_NE(f.tokens, nullptr);
+  EXPECT_TRUE(std::isfinite(f.confidence));
+  DenoiseRequest req;
+  req.future = f.tokens.get();
+  ExpectSaneChunk(policy->Denoise(*prefix, req), caps.chunk_len, "foresight");
+}
+
+}  // namespace
+}  // namespace foresight::train
