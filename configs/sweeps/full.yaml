@@ -5,7 +5,11 @@
 name: full
 seed: 0
 control_hz: 20
-policy: {name: scripted}
+policy: {name: pi05, config: {checkpoint: checkpoints/base_small}}
+method_policies:
+  vlash: {name: pi05, config: {checkpoint: checkpoints/vlash_small}}
+  foresight: {name: pi05, config: {checkpoint: checkpoints/foresight_small}}
+  foresight_sched: {name: pi05, config: {checkpoint: checkpoints/foresight_small}}
 suites: [libero_spatial, libero_object, libero_goal, libero_10]
 tasks: all
 init_states: 20

@@ -28,8 +28,13 @@ const char* kBase =
     "name: t\npolicy: {name: scripted}\nsuites: [libero_spatial]\ntasks: [0]\n"
     "init_states: 2\nmethods: [sync, rtc]\nlatency_steps: [1, 5]\n";
 
+// The default sweep names the pi05 policy, which only the app registers (it needs libtorch):
+// the expansion tests swap in the scripted one; tests/train/shipped_checkpoints_test.cc loads
+// the checkpoints themselves.
+const std::vector<std::string> kScriptedPolicy = {"policy={name: scripted}", "method_policies={}"};
+
 TEST(SweepConfig, DefaultExpandsToTheProduct) {
-  const SweepConfig c = LoadSweepConfig(RepoPath("configs/sweeps/default.yaml"));
+  const SweepConfig c = LoadSweepConfig(RepoPath("configs/sweeps/default.yaml"), kScriptedPolicy);
   const auto points = ExpandSweep(c);
   // 4 suites x 2 tasks x 2 inits x (sync once + 5 methods x 3 Delta) + theta ablation
   // (1 suite x 2 tasks x 2 inits x 4 thetas other than the main -0.5; foresight at Delta 5 is
@@ -46,7 +51,7 @@ TEST(SweepConfig, DefaultExpandsToTheProduct) {
 }
 
 TEST(SweepConfig, FullHasTheWholeTable) {
-  const SweepConfig c = LoadSweepConfig(RepoPath("configs/sweeps/full.yaml"));
+  const SweepConfig c = LoadSweepConfig(RepoPath("configs/sweeps/full.yaml"), kScriptedPolicy);
   EXPECT_EQ(c.latency_steps.size(), 9u);
   EXPECT_EQ(c.init_states.size(), 20u);
   const auto points = ExpandSweep(c);
@@ -54,7 +59,8 @@ TEST(SweepConfig, FullHasTheWholeTable) {
 }
 
 TEST(SweepConfig, ShardsPartitionTheProductExactlyOnce) {
-  const auto points = ExpandSweep(LoadSweepConfig(RepoPath("configs/sweeps/default.yaml")));
+  const auto points =
+      ExpandSweep(LoadSweepConfig(RepoPath("configs/sweeps/default.yaml"), kScriptedPolicy));
   for (int n : {1, 3, 7}) {
     std::multiset<std::string> seen;
     for (int i = 0; i < n; ++i) {

@@ -65,7 +65,8 @@ TEST(Vlash, PolicyGetsTheStateAtChunkStart) {
   // the test world moves exactly as the estimate (position only), so the state passed with
   // the request at t equals the world's proprio at t + Delta
   const int delta = 4;
-  const Trace tr = RunEpisode("vlash", "", MakeLatencyModel(delta), 50, 4);
+  // (the test world integrates 0.05 m per unit action: the estimate is told so)
+  const Trace tr = RunEpisode("vlash", "{pos_scale_m: 0.05}", MakeLatencyModel(delta), 50, 4);
   ASSERT_GE(tr.calls.size(), 3u);
   TestWorld replay;
   std::vector<Proprio> world_q;
