@@ -15,6 +15,9 @@
 #   train/<run>.model.safetensors, <run>.correction.safetensors, <run>.meta.tar, correction_eval.md
 # A file already returned by an earlier call is not sent again (recorded in $STATE/sent).
 # The machine is lost when idle for 30 s, so nothing here survives a gap between calls.
+# The carried tree must stay under 64 MiB: the tracked checkpoints/ (31 MB) plus .gpu-debs
+# (41 MB) do not fit, and no GPU script reads checkpoints/, so move it aside for device calls
+# (`mv checkpoints /tmp/ck_aside`, back with `git checkout checkpoints` or the mv the other way).
 set -uo pipefail
 T0=$(date +%s)
 CALL_S=${FS_CALL_S:-560}
