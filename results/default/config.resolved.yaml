@@ -1,9 +1,9 @@
 # Resolved sweep config (every default explicit); rerun with
-#   foresight eval --config /work/main/out/default/config.resolved.yaml
-# source config: /work/main/configs/sweeps/default.yaml
-# git revision: eb0f1c03d512-dirty
+#   foresight eval --config /tmp/fresh/out/default/config.resolved.yaml
+# source config: /tmp/fresh/configs/sweeps/default.yaml
+# git revision: 36718ac37b7f
 # machine: vm, 2 cores, Linux 6.18.44-fc-v1607 x86_64
-# started: 2026-12-13T21:27:54Z
+# started: 2026-12-13T22:36:37Z
 name: default
 seed: 0
 control_hz: 20
