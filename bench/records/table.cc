@@ -112,9 +112,9 @@ std::string RenderTableMarkdown(const std::vector<EpisodeRecord>& records,
   // Sync has no Δ: it gets its own column per suite, filled in the Sync row only, so its value
   // never sits under a method's header.
   const bool has_sync = !m.sync.empty();
-  auto sync_cell = [&](const std::string& suite) {
+  auto sync_of = [&](const std::string& suite) -> const TableCell* {
     auto it = m.sync.find(suite);
-    return MdCell(it == m.sync.end() ? nullptr : &it->second, opt);
+    return it == m.sync.end() ? nullptr : &it->second;
   };
   std::ostringstream os;
   os << "| Δ |";
@@ -129,7 +129,7 @@ std::string RenderTableMarkdown(const std::vector<EpisodeRecord>& records,
   if (has_sync) {
     os << "| Sync |";
     for (const auto& s : m.suites) {
-      os << " " << sync_cell(s) << " |";
+      os << " " << MdCell(sync_of(s), opt) << " |";
       for (size_t k = 0; k < m.columns.size(); ++k) os << "  |";
     }
     os << "\n";
@@ -145,11 +145,8 @@ std::string RenderTableMarkdown(const std::vector<EpisodeRecord>& records,
   os << "| Avg |";
   for (const auto& s : m.suites) {
     if (has_sync) {
-      auto it = m.sync.find(s);
-      os << " "
-         << (it == m.sync.end() || it->second.episodes == 0
-                 ? "-"
-                 : Fmt("%.1f", 100.0 * it->second.rate()))
+      const TableCell* c = sync_of(s);
+      os << " " << (c == nullptr || c->episodes == 0 ? "-" : Fmt("%.1f", 100.0 * c->rate()))
          << " |";
     }
     for (const auto& c : m.columns) {

@@ -26,7 +26,7 @@ while [ $(( demo_end - $(date +%s) )) -gt 10 ]; do
     "$FS" demos --jobs 14 --per-task "${FS_DEMO_PER_TASK:-50}" --out "$DATA" --give-up-after 8 \
     >>"$STATE/demos.txt" 2>&1
   rc=$?
-  [ "$rc" -lt 128 ] || [ "$rc" = 124 ] && break  # done, gave up on some tasks, or out of time
+  [ "$rc" -lt 128 ] && break  # done (0), gave up on some tasks (1), or out of time (124)
   stamp "demos exited with $rc; resuming"
 done
 tail -c 2000 "$STATE/demos.txt" | tr '\r' '\n' | tail -15

@@ -45,16 +45,10 @@ TEST(FutureStateCalibration, DefaultScaleTracksTheArmsMeasuredMotion) {
   const InitState init = GenerateInitState(task, SeedStream::kEval, 0);
   auto scene = SceneFor(task, init);
   Episode episode(scene, init);
-  episode.Reset();
-  ScriptedExpert expert(scene);
-  expert.Reset(episode.env().data());
   std::vector<Proprio> q;
-  std::vector<Action> a;
-  for (int i = 0; i < 150 && !episode.done(); ++i) {
-    q.push_back(episode.Observe(false).proprio);
-    a.push_back(expert.Act(episode.env().data()));
-    episode.Step(a.back());
-  }
+  const ExpertEpisodeResult r =
+      RunExpertEpisode(episode, {}, [&](Episode& ep) { q.push_back(ep.Observe(false).proprio); });
+  const std::vector<Action>& a = r.actions;
   ASSERT_GT(q.size(), 60u);
   const Fit fit = FitPosition(q, a, 5, FutureStateConfig{});
   const Fit nominal = FitPosition(q, a, 5, FutureStateConfig{0.05, 0.5});

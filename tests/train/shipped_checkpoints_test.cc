@@ -7,18 +7,15 @@
 
 #include "core/paths.h"
 #include "policy/train/checkpoint.h"
+#include "tests/train/fixture.h"
 
 namespace foresight::train {
 namespace {
 
-Observation GreyObservation() {
+Observation TestObservation() {
   Observation o;
-  for (ImageU8* im : {&o.agentview, &o.wrist}) {
-    im->width = im->height = 128;
-    im->pixels.assign(128 * 128 * 3, 0);
-    for (size_t i = 0; i < im->pixels.size(); ++i)
-      im->pixels[i] = static_cast<std::uint8_t>(i % 251);
-  }
+  o.agentview = testing::SquareImage(128, 0.3, -0.2, 0);
+  o.wrist = testing::SquareImage(128, -0.1, 0.4, 1);
   o.proprio = {0.0, 0.0, 1.0, 3.1, 0.0, 0.0, 0.04, -0.04};
   return o;
 }
@@ -41,7 +38,7 @@ TEST(ShippedCheckpoints, BaseLoadsAndInfers) {
   const PolicyCapabilities caps = policy->capabilities();
   EXPECT_FALSE(caps.state_conditioning);
   EXPECT_FALSE(caps.future_correction);
-  auto prefix = policy->EncodePrefix(GreyObservation(), kPrompt);
+  auto prefix = policy->EncodePrefix(TestObservation(), kPrompt);
   DenoiseRequest req;
   req.noise_seed = 7;
   const ActionChunk a = policy->Denoise(*prefix, req);
@@ -52,7 +49,7 @@ TEST(ShippedCheckpoints, BaseLoadsAndInfers) {
 TEST(ShippedCheckpoints, VlashTakesAState) {
   auto policy = LoadTrainedPolicy(RepoPath("checkpoints/vlash_small"));
   ASSERT_TRUE(policy->capabilities().state_conditioning);
-  const Observation o = GreyObservation();
+  const Observation o = TestObservation();
   auto prefix = policy->EncodePrefix(o, kPrompt);
   DenoiseRequest req;
   req.state = &o.proprio;
@@ -63,7 +60,7 @@ TEST(ShippedCheckpoints, ForesightDeltaLoadsOnItsBaseAndPredicts) {
   auto policy = LoadTrainedPolicy(RepoPath("checkpoints/foresight_small"));
   const PolicyCapabilities caps = policy->capabilities();
   ASSERT_TRUE(caps.future_correction);
-  const Observation o = GreyObservation();
+  const Observation o = TestObservation();
   auto prefix = policy->EncodePrefix(o, kPrompt);
   const ActionChunk committed(3, Action{0.1, 0.0, -0.1, 0.0, 0.0, 0.0, -1.0});
   FuturePrediction f = policy->PredictFuture(*prefix, o.proprio, committed);
