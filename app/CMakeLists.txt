@@ -12,3 +12,5 @@ foreach(_lib ${_modules})
   target_link_libraries(foresight PRIVATE ${_lib})
 endforeach()
 foresight_target_defaults(foresight)
+# Exported symbols let the crash report (core/crash_report.h) name our own frames.
+set_target_properties(foresight PROPERTIES ENABLE_EXPORTS ON)

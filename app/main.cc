@@ -3,9 +3,11 @@
 #include <exception>
 
 #include "app/command.h"
+#include "core/crash_report.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
+  foresight::InstallCrashReport();
   CLI::App root{
       "foresight: closed-loop evaluation of asynchronous VLA inference in MuJoCo.\n"
       "With no subcommand, runs the main job on its embedded default."};

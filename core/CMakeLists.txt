@@ -8,6 +8,7 @@ add_custom_target(foresight_git_revision
   COMMENT "git revision")
 
 add_library(foresight_core
+  crash_report.cc
   hdf5_lock.cc
   image_io.cc
   paths.cc

@@ -30,7 +30,7 @@ left() { echo $((CALL_S - ($(date +%s) - T0))); }
 checked=0  # 1 when this call ran the model check (it used the call's time)
 if [ ! -f "$STATE/started" ]; then
   nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
-  echo "cores: $(nproc)  git: $(git rev-parse --short HEAD 2>/dev/null || echo '?')"
+  echo "cores: $(nproc)  git: $(git rev-parse --short HEAD 2>/dev/null || echo '?')  gdb: $(command -v gdb || echo none)"
   cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}" >"$STATE/cmake.log" 2>&1 ||
     { tail -30 "$STATE/cmake.log"; exit 1; }
   t=$(date +%s)

@@ -114,11 +114,17 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
   std::atomic<size_t> next{0};
   Progress progress("demos", static_cast<std::int64_t>(tasks.size()) * options.per_task);
   std::vector<std::string> errors;
+  // Longest tasks first (by step limit), so with many jobs the LIBERO-10 tasks do not start
+  // last and leave the other threads idle at the end. Each task's file is the same either way.
+  std::vector<const TaskSpec*> order(tasks.begin(), tasks.end());
+  std::stable_sort(order.begin(), order.end(), [](const TaskSpec* a, const TaskSpec* b) {
+    return a->max_steps > b->max_steps;
+  });
   auto worker = [&] {
     for (;;) {
       const size_t k = next.fetch_add(1);
-      if (k >= tasks.size()) return;
-      const TaskSpec& task = *tasks[k];
+      if (k >= order.size()) return;
+      const TaskSpec& task = *order[k];
       try {
         const std::string final_path = DemoFilePath(task, options.out_dir);
         if (fs::exists(final_path)) {
