@@ -12,7 +12,8 @@
 # file stays far below 16 MiB; ship them with base.txt pointing at the shipped BC checkpoint.
 # Every call copies what has finished into $OUT (at most 8 files a call, each < 16 MiB):
 #   model/{gpu_model.md,parity.md,log.txt,tests.txt}        (first call)
-#   train/<run>.model.safetensors, <run>.correction.safetensors, <run>.meta.tar, correction_eval.md
+#   train/<run>.model.safetensors, <run>.correction.safetensors, <run>.meta.tar, correction_eval.md,
+#   demos.txt, base_sync.tar (the base model's sync eval run directory)
 # A file already returned by an earlier call is not sent again (recorded in $STATE/sent).
 # The machine is lost when idle for 30 s, so nothing here survives a gap between calls.
 # The carried tree must stay under 64 MiB: the tracked checkpoints/ (31 MB) plus .gpu-debs
@@ -62,10 +63,11 @@ fi
 touch "$STATE/sent"
 cp "$STATE/bg.log" "$OUT/bg.log" 2>/dev/null
 sent=$(find "$OUT" -type f | wc -l)
+pending=0  # finished files left for the next call (at most 8 files come back per call)
 send() {  # send SRC NAME
   grep -qxF "$2" "$STATE/sent" && return 0
   [ -f "$1" ] || return 0
-  [ "$sent" -ge 8 ] && return 0
+  [ "$sent" -ge 8 ] && { pending=1; return 0; }
   mkdir -p "$OUT/train"
   cp "$1" "$OUT/train/$2" && echo "$2" >>"$STATE/sent" && sent=$((sent + 1))
 }
@@ -83,6 +85,7 @@ for run in bc_small vlash_small correction2_small; do
 done
 send "$STATE/correction_eval.md" correction_eval.md
 [ -f "$STATE/demos.done" ] && send "$STATE/demos.txt" demos.txt
+[ -f "$STATE/sync.done" ] && send "$STATE/base_sync.tar" base_sync.tar
 ls -la "$OUT" "$OUT/train" 2>/dev/null
-[ -f "$STATE/all.done" ] && [ "$(grep -c . "$STATE/sent")" -ge 9 ] && echo "pipeline: all done"
+[ -f "$STATE/all.done" ] && [ "$pending" = 0 ] && echo "pipeline: all done"
 exit 0

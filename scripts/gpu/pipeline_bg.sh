@@ -3,7 +3,8 @@
 # outlives the device call that started it): demos -> BC || VLASH -> correction 1 -> 2 -> eval.
 # Stage time limits (minutes) come from the environment, sized so the whole chain fits one
 # 30-minute machine: FS_DEMO_MIN 7, FS_BC_MIN 7, FS_C1_MIN 3, FS_C2_MIN 3 (fractions allowed),
-# FS_EVAL_S 120 for eval-correction (0 skips it), and FS_DEMO_PER_TASK 50. A task's demos land
+# FS_EVAL_S 120 for eval-correction (0 skips it), FS_DEMO_PER_TASK 50, and the base model's sync
+# eval FS_SYNC_INITS 10 (0 skips it), FS_SYNC_S 420, FS_SYNC_JOBS 12. A task's demos land
 # in its file only when all of them are done (a stage cut by its limit loses the unfinished
 # tasks), so a short budget wants fewer demos per task over all 40 tasks, not 50 over a few.
 # Each training stage runs with --export-on-stop, so a stage cut by its limit still leaves its
@@ -48,6 +49,21 @@ train() {  # train RUN MINUTES CLI-WORDS...
 train bc_small "${FS_BC_MIN:-7}" bc --config configs/train/bc_small.yaml --set workers=7 &
 train vlash_small "${FS_BC_MIN:-7}" vlash --config configs/train/vlash_small.yaml --set workers=7 &
 wait
+
+# The base model's sync success over every task (configs/sweeps/base_sync.yaml) on the CPU
+# cores, beside the correction stages on the GPU. Cut by FS_SYNC_S, it keeps the finished
+# episodes (the sweep log is append-only); `foresight report` tabulates them.
+sync_eval() {
+  stamp "sync eval (${FS_SYNC_INITS:-10} inits per task)"
+  timeout "${FS_SYNC_S:-420}" "$FS" eval --config configs/sweeps/base_sync.yaml \
+    --set "init_states=${FS_SYNC_INITS:-10}" --jobs "${FS_SYNC_JOBS:-12}" \
+    --set "policy={name: pi05, config: {checkpoint: $RUNS/bc_small/checkpoint}}" \
+    --out "$STATE/base_sync" >"$STATE/sync.log" 2>&1
+  tail -c 3000 "$STATE/sync.log" | tr '\r' '\n' | tail -12
+  cp "$STATE/sync.log" "$STATE/base_sync/"
+  tar -cf "$STATE/base_sync.tar" -C "$STATE" base_sync && touch "$STATE/sync.done"
+}
+[ "${FS_SYNC_INITS:-10}" -gt 0 ] && [ -f "$STATE/bc_small.done" ] && sync_eval &
 train correction1_small "${FS_C1_MIN:-3}" correction --stage 1 \
   --config configs/train/correction_stage1.yaml --set "init_from=$RUNS/bc_small/checkpoint" \
   --set "export_base=$RUNS/bc_small/checkpoint"
@@ -59,5 +75,6 @@ stamp "eval-correction"
 [ "${FS_EVAL_S:-120}" -gt 0 ] && timeout "${FS_EVAL_S:-120}" "$FS" train eval-correction --config configs/train/correction_stage2.yaml \
   --set "data.paths=[$DATA]" --checkpoint "$RUNS/correction2_small/checkpoint" \
   --out "$STATE/correction_eval.md" 2>&1 | tail -20
+wait  # the sync eval
 stamp "all done"
 touch "$STATE/all.done"
