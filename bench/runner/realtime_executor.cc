@@ -98,6 +98,8 @@ std::pair<double, double> TimeRequests(Policy& policy, const Observation& obs,
   DenoiseRequest req;
   req.noise_seed = seed;
   req.future = future.get();
+  // A VLASH model needs a state; the current one times the same as a predicted future one.
+  if (caps.state_conditioning) req.state = &obs.proprio;
   policy.Denoise(*prefix, req);
   const auto t2 = Clock::now();
   return {Ms(t2 - t0), Ms(t2 - t1)};

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Device tool, from the repository root with .gpu-debs carried: builds foresight and runs the
+# demo stage as scripts/gpu/pipeline_bg.sh does (14 jobs, resumed after every crash) for
+# PROBE_S seconds, to catch the segfault that only this machine shows. The binary's crash
+# report (core/crash_report.h) prints each crashing thread's stack into $OUT/demos.txt;
+# $OUT/stacks.txt collects them.
+set -uo pipefail
+T0=$(date +%s)
+PROBE_S=${PROBE_S:-240}
+OUT="${OUT:-/tmp/out}"
+mkdir -p "$OUT"
+source scripts/gpu/env.sh
+echo "cores: $(nproc)  gdb: $(command -v gdb || echo none)"
+cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DFORESIGHT_BUILD_TESTS=OFF -DFORESIGHT_BUILD_BENCH=OFF "${FS_GL_ARGS[@]}" >/tmp/cmake.log 2>&1 ||
+  { tail -30 /tmp/cmake.log; exit 1; }
+cmake --build build-gpu -j16 --target foresight >/tmp/build.log 2>&1 ||
+  { grep -E "error|FAILED" /tmp/build.log | head -30; exit 1; }
+echo "build: $(( $(date +%s) - T0 )) s"
+end=$(( $(date +%s) + PROBE_S ))
+crashes=0
+while [ $(( end - $(date +%s) )) -gt 5 ]; do
+  timeout --signal=INT $(( end - $(date +%s) )) build-gpu/app/foresight demos --jobs 14 \
+    --per-task "${PROBE_PER_TASK:-10}" --out /tmp/probe_data --give-up-after 8 >>"$OUT/demos.txt" 2>&1
+  rc=$?
+  [ "$rc" -lt 128 ] && break
+  crashes=$((crashes + 1))
+  echo "[$(date -u +%T)] demos exited with $rc; resuming"
+done
+echo "crashes: $crashes; task files: $(find /tmp/probe_data -name '*_demo.hdf5' | wc -l)"
+tr '\r' '\n' <"$OUT/demos.txt" | awk '/fatal signal/,/end of stack/' >"$OUT/stacks.txt"
+head -c 6000 "$OUT/stacks.txt"
+tr '\r' '\n' <"$OUT/demos.txt" | tail -5
