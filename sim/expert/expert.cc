@@ -164,6 +164,11 @@ void ScriptedExpert::PlanAtoms(const mjData* d) {
         AddPush(d, obj, dest);
         continue;
       }
+      if (IsRegionName(dest) && index.CategoryOf(InstanceOf(dest)) == "microwave" &&
+          obj_cat.find("mug") != std::string::npos) {
+        AddPlaceInMicrowave(d, obj, dest);
+        continue;
+      }
       // In(obj, drawer region) of a closed drawer: open it first.
       if (IsRegionName(dest)) {
         const std::string cat = index.CategoryOf(InstanceOf(dest));

@@ -12,7 +12,10 @@
 //   Open(drawer)        -> grasp the handle bar, pull along the cabinet's local -y;
 //   Close(drawer)       -> push the handle bar along local +y with the closed gripper;
 //   TurnOn(stove)       -> pinch the knob fin and rotate it (daz);
-//   Close(microwave)    -> sweep the door shut by pushing its inner face along its arc;
+//   In(mug, microwave)  -> turn the mug's handle toward the opening, take it by the handle
+//                          with the hand pointing into the oven and slide it in (no room
+//                          above the mug for a hand pointing down);
+//   Close(microwave)    -> sweep the door shut by pushing its outer face along its arc;
 // atoms already true at the start are skipped, In(obj, closed drawer) opens the drawer first,
 // and Close atoms run last (put the bowl in, then close the drawer). A few task oddities
 // (plate pushed rather than carried, book turned to fit the caddy) are handled per category.
@@ -107,6 +110,8 @@ class ScriptedExpert {
   void AddCloseDrawer(const mjData* d, const std::string& region_name);
   void AddTurnOn(const mjData* d, const std::string& stove);
   void AddCloseDoor(const mjData* d, const std::string& microwave);
+  // In(mug, microwave region): the mug goes in sideways, held by its handle.
+  void AddPlaceInMicrowave(const mjData* d, const std::string& object, const std::string& region);
   void AddRetreat(double up_m);
 
   Eigen::Vector3d Grip(const mjData* d) const;

@@ -66,28 +66,51 @@ void ScriptedExpert::AddCloseDoor(const mjData* d, const std::string& microwave)
   const Model& model = *scene_->model();
   const int door = model.RequireId(mjOBJ_BODY, microwave + "/door_body");
   const int qadr = m_->jnt_qposadr[model.RequireId(mjOBJ_JOINT, microwave + "/door")];
-  const double r = 0.22;  // push point along the door, m from the hinge
-  // The door's inner face is its local +y side; closing moves it along local +y. The push
-  // point leads the door by `ahead_rad` about the hinge and stands `off` off its inner face.
-  auto point = [door, r](double ahead_rad, double off) {
-    return [door, r, ahead_rad, off](const mjData* d) {
+  const int gs = grip_site_;
+  // Closing turns the door toward its inner face (local +y): the fingers push its outer face,
+  // 22 cm out from the hinge (clear of the handle bar at 30 cm), with the fingertips 2.5 cm
+  // below the door's top edge and the hand body above the door and the oven's top; a hand
+  // reaching lower would end up in the opening (or on the mug inside) as the door shuts.
+  const double r = 0.22;
+  const double grip_z = V3(d->xpos + 3 * door)[2] + 0.094 - 0.025 + 0.011;
+  // A point `off` out from the door's plane (negative: outside), `ahead_rad` along its arc.
+  auto point = [door, r, grip_z](double ahead_rad, double off) {
+    return [door, r, grip_z, ahead_rad, off](const mjData* d) {
       const Eigen::AngleAxisd rot(ahead_rad, Vector3d(0, 0, 1));
       const Vector3d u = rot * BodyAxis(d, door, 0), v = rot * BodyAxis(d, door, 1);
-      return Vector3d(V3(d->xpos + 3 * door) + r * u + off * v + Vector3d(0, 0, -0.02));
+      Vector3d p = V3(d->xpos + 3 * door) + r * u + off * v;
+      p[2] = grip_z;
+      return p;
     };
   };
-  const Vector3d u0 = BodyAxis(d, door, 0);
-  const double yaw = YawForClosingAxis(std::atan2(u0[1], u0[0]) + M_PI / 2);
+  // The hand's thin side faces the door (closing axis along it), turning with it.
+  auto yaw = [door](const mjData* d) {
+    const Vector3d u = BodyAxis(d, door, 0);
+    return YawForClosingAxis(std::atan2(u[1], u[0]));
+  };
+  auto with_yaw = [yaw](Phase p) {
+    ExpertSegment s = p;
+    s.yaw = yaw;
+    return s;
+  };
   auto shut = [qadr](const mjData* d) { return d->qpos[qadr] > -0.003; };
-  segments_.push_back(Phase("door: above", Offset(point(0, 0.05), Vector3d(0, 0, 0.16)))
-                          .Yaw(yaw)
-                          .Closed()
-                          .Tol(0.015));
+  auto clear = [gs, grip_z](const mjData* d) {
+    Vector3d p = V3(d->site_xpos + 3 * gs);
+    p[2] = std::max(p[2], grip_z + 0.10);
+    return p;
+  };
+  segments_.push_back(with_yaw(Phase("door: clear", Latch(clear)).Closed().Tol(0.03).Steps(30)));
+  segments_.push_back(with_yaw(Phase("door: above", Offset(point(0, -0.045), Vector3d(0, 0, 0.10)))
+                                   .Closed()
+                                   .Tol(0.015)
+                                   .Steps(60)));
   segments_.push_back(
-      Phase("door: down", point(0, 0.05)).Yaw(yaw).Closed().Clip(0.6).Tol(0.01).Steps(50));
+      with_yaw(Phase("door: down", point(0, -0.045)).Closed().Clip(0.6).Tol(0.01).Steps(40)));
   segments_.push_back(
-      Phase("door: push", point(0.35, 0.0)).Closed().Clip(0.7).Until(shut).Steps(150));
-  last_yaw_ = yaw;
+      with_yaw(Phase("door: push", point(0.3, -0.02)).Closed().Clip(0.7).Until(shut).Steps(150)));
+  // Shut, the door lies along the oven's x axis.
+  const Vector3d ox = BodyAxis(d, model.RequireId(mjOBJ_BODY, microwave), 0);
+  last_yaw_ = YawForClosingAxis(std::atan2(ox[1], ox[0]));
   AddRetreat(0.08);
 }
 

@@ -20,7 +20,6 @@ const std::map<std::string, std::string>& KnownFailing() {
   static const std::map<std::string, std::string> known = {
       {"libero_goal/05_plate_to_stove_front",
        "the push from the cabinet side puts the hand into the drawer handles"},
-      {"libero_10/09_mug_in_microwave_and_close", "downward hand cannot reach under the roof"},
   };
   return known;
 }
