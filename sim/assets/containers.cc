@@ -109,6 +109,10 @@ void BuildPlate(AssetWriter& w) {
                 "porcelain", 48);
   w.Cylinder(0.050, 0.00375, {0, 0, 0.00375}, "", kCol);
   w.CollisionRing(14, {0.050, 0.0065}, {0.0675, 0.0175}, 0.0018);
+  // The rim's vertical outer lip (r 6.9 cm, 1.55 to 1.9 cm): without it a pusher meets the
+  // sloped end of the rim boxes, which presses the plate into the table (friction 1) instead
+  // of sliding it.
+  w.CollisionRing(14, {0.068, 0.0155}, {0.068, 0.019}, 0.001);
 }
 
 void BuildRamekin(AssetWriter& w) {
