@@ -31,6 +31,11 @@ void AddDemosCommand(CLI::App& root) {
   cmd->add_option("--give-up-after", opts->give_up_after,
                   "abandon a task whose first N attempts all fail (0: never)")
       ->capture_default_str();
+  auto shard = std::make_shared<std::string>("0/1");
+  cmd->add_option("--shard", *shard,
+                  "only the tasks k with k % N == i, in registry order (i/N): one process per "
+                  "shard keeps each renderer in its own process")
+      ->capture_default_str();
   cmd->add_flag("!--no-partial", opts->keep_partial,
                 "write no file for a task that ends short of --per-task demos");
   cmd->callback([=] {
@@ -45,6 +50,17 @@ void AddDemosCommand(CLI::App& root) {
       }
     }
     FS_CHECK(!tasks.empty(), "no tasks in suite '", *suite, "'");
+    int index = 0, count = 1;
+    char tail = 0;
+    FS_CHECK(std::sscanf(shard->c_str(), "%d/%d%c", &index, &count, &tail) == 2 && count >= 1 &&
+                 index >= 0 && index < count,
+             "--shard must be i/N with 0 <= i < N, got '", *shard, "'");
+    std::vector<const sim::TaskSpec*> mine;
+    for (size_t k = 0; k < tasks.size(); ++k) {
+      if (static_cast<int>(k % count) == index) mine.push_back(tasks[k]);
+    }
+    FS_CHECK(!mine.empty(), "--shard ", *shard, " selects none of the ", tasks.size(), " tasks");
+    tasks = std::move(mine);
     const sim::DemoGenReport r = sim::GenerateDemos(tasks, *opts);
     std::printf("demos: %d/%zu task files complete, %d demos recorded in %d attempts this run\n",
                 r.tasks_done, tasks.size(), r.demos_written, r.attempts);

@@ -16,7 +16,7 @@ add_library(foresight_core
   yaml_fields.cc
 )
 target_include_directories(foresight_core PUBLIC ${FORESIGHT_SOURCE_DIR})
-target_link_libraries(foresight_core PUBLIC yaml-cpp PkgConfig::STB Threads::Threads)
+target_link_libraries(foresight_core PUBLIC yaml-cpp PkgConfig::STB Threads::Threads ${CMAKE_DL_LIBS})
 target_include_directories(foresight_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(foresight_core foresight_git_revision)
 foresight_target_defaults(foresight_core)

@@ -1,10 +1,13 @@
 #include "core/crash_report.h"
 
+#include <dlfcn.h>
 #include <execinfo.h>
 #include <signal.h>
 #include <string.h>
+#include <ucontext.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <initializer_list>
 
 namespace foresight {
@@ -16,7 +19,18 @@ void Write(const char* s) {
   (void)r;
 }
 
-void OnFatalSignal(int sig) {
+void WriteHex(const char* label, std::uintptr_t v) {
+  char buf[2 + 16 + 1];
+  int n = 0;
+  buf[n++] = '0';
+  buf[n++] = 'x';
+  for (int shift = 60; shift >= 0; shift -= 4) buf[n++] = "0123456789abcdef"[(v >> shift) & 0xf];
+  buf[n] = 0;
+  Write(label);
+  Write(buf);
+}
+
+void OnFatalSignal(int sig, siginfo_t* info, void* uctx) {
   Write("\nforesight: fatal signal ");
   Write(sig == SIGSEGV   ? "SIGSEGV"
         : sig == SIGBUS  ? "SIGBUS"
@@ -24,6 +38,30 @@ void OnFatalSignal(int sig) {
         : sig == SIGILL  ? "SIGILL"
         : sig == SIGABRT ? "SIGABRT"
                          : "?");
+  // The faulting instruction and which mapped object holds it: the unwinder below stops at
+  // code without unwind tables (JIT-compiled code, e.g. llvmpipe's shaders), so say where the
+  // PC is even then. dladdr is not async-signal-safe; the process is dying anyway.
+  std::uintptr_t pc = 0;
+#if defined(__x86_64__)
+  pc = static_cast<std::uintptr_t>(static_cast<ucontext_t*>(uctx)->uc_mcontext.gregs[REG_RIP]);
+#else
+  (void)uctx;
+#endif
+  WriteHex(" at pc ", pc);
+  WriteHex(", fault address ", reinterpret_cast<std::uintptr_t>(info->si_addr));
+  Dl_info dl;
+  if (pc != 0 && dladdr(reinterpret_cast<void*>(pc), &dl) != 0 && dl.dli_fname != nullptr) {
+    Write(" in ");
+    Write(dl.dli_fname);
+    WriteHex(" +", pc - reinterpret_cast<std::uintptr_t>(dl.dli_fbase));
+    if (dl.dli_sname != nullptr) {
+      Write(" (");
+      Write(dl.dli_sname);
+      Write(")");
+    }
+  } else {
+    Write(" in no mapped object (JIT code?)");
+  }
   Write("; stack of the crashing thread:\n");
   void* frames[64];
   const int n = backtrace(frames, 64);
@@ -41,9 +79,9 @@ void InstallCrashReport() {
   backtrace(warm, 1);
   struct sigaction sa;
   memset(&sa, 0, sizeof(sa));
-  sa.sa_handler = &OnFatalSignal;
+  sa.sa_sigaction = &OnFatalSignal;
   sigemptyset(&sa.sa_mask);
-  sa.sa_flags = SA_RESETHAND;
+  sa.sa_flags = SA_RESETHAND | SA_SIGINFO;
   for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) sigaction(sig, &sa, nullptr);
 }
 

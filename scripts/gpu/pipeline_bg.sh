@@ -4,7 +4,7 @@
 # Stage time limits (minutes) come from the environment, sized so the whole chain fits one
 # 30-minute machine: FS_DEMO_MIN 7, FS_BC_MIN 7, FS_C1_MIN 3, FS_C2_MIN 3 (fractions allowed),
 # FS_EVAL_S 120 for eval-correction (0 skips it), FS_DEMO_PER_TASK 50, and the base model's sync
-# eval FS_SYNC_INITS 10 (0 skips it), FS_SYNC_S 420, FS_SYNC_JOBS 12. A task's demos land
+# eval FS_SYNC_INITS 10 (0 skips it), FS_SYNC_S 420, FS_SYNC_JOBS 12; FS_DEMO_PROCS 14 demo processes. A task's demos land
 # in its file only when all of them are done (a stage cut by its limit loses the unfinished
 # tasks), so a short budget wants fewer demos per task over all 40 tasks, not 50 over a few.
 # Each training stage runs with --export-on-stop, so a stage cut by its limit still leaves its
@@ -19,17 +19,26 @@ mkdir -p "$RUNS" "$DATA"
 stamp() { echo "[$(date -u +%T)] $*"; }
 
 stamp "demos"
-# `foresight demos` resumes from its per-attempt files, so a crash (a SIGSEGV once cut a run at
-# ~450 demos with 14 jobs, not reproduced on 2 cores) costs one attempt per job, not the stage.
+# One process per shard of the tasks, not 14 threads in one process: on this machine 14
+# render threads in one process segfault every few seconds (session 5's probe,
+# scripts/gpu/demo_crash_probe.sh: the crashing PC has no unwind info, so it is JIT code,
+# which points at llvmpipe), and never on the 2-core VM. Processes share no Mesa state.
+# `foresight demos` resumes from its per-attempt files, so a crash still costs one attempt.
 demo_end=$(( $(date +%s) + $(awk "BEGIN { print int(${FS_DEMO_MIN:-7} * 60) }") ))
-while [ $(( demo_end - $(date +%s) )) -gt 10 ]; do
-  timeout --signal=INT $(( demo_end - $(date +%s) )) \
-    "$FS" demos --jobs 14 --per-task "${FS_DEMO_PER_TASK:-50}" --out "$DATA" --give-up-after 8 \
-    >>"$STATE/demos.txt" 2>&1
-  rc=$?
-  [ "$rc" -lt 128 ] && break  # done (0), gave up on some tasks (1), or out of time (124)
-  stamp "demos exited with $rc; resuming"
-done
+demo_shard() {  # demo_shard I N
+  while [ $(( demo_end - $(date +%s) )) -gt 10 ]; do
+    timeout --signal=INT $(( demo_end - $(date +%s) )) \
+      "$FS" demos --jobs 1 --shard "$1/$2" --per-task "${FS_DEMO_PER_TASK:-50}" --out "$DATA" \
+      --give-up-after 8 >>"$STATE/demos.$1.txt" 2>&1
+    rc=$?
+    [ "$rc" -lt 128 ] && break  # done (0), gave up on some tasks (1), or out of time (124)
+    stamp "demos shard $1/$2 exited with $rc; resuming" >>"$STATE/demos.$1.txt"
+  done
+}
+for i in $(seq 0 $(( ${FS_DEMO_PROCS:-14} - 1 ))); do demo_shard "$i" "${FS_DEMO_PROCS:-14}" & done
+wait
+cat "$STATE"/demos.*.txt >"$STATE/demos.txt"
+grep -h "exited with\|fatal signal" "$STATE"/demos.*.txt | head -20
 tail -c 2000 "$STATE/demos.txt" | tr '\r' '\n' | tail -15
 find "$DATA" -name '*_demo.hdf5' | sort | sed "s|^$DATA/||" >"$STATE/demo_files.txt"
 echo "demo files: $(wc -l <"$STATE/demo_files.txt")"
@@ -53,13 +62,20 @@ wait
 # The base model's sync success over every task (configs/sweeps/base_sync.yaml) on the CPU
 # cores, beside the correction stages on the GPU. Cut by FS_SYNC_S, it keeps the finished
 # episodes (the sweep log is append-only); `foresight report` tabulates them.
-sync_eval() {
+sync_eval() {  # one process per shard, as the demos (threads rendering in one process crash)
   stamp "sync eval (${FS_SYNC_INITS:-10} inits per task)"
-  timeout "${FS_SYNC_S:-420}" "$FS" eval --config configs/sweeps/base_sync.yaml \
-    --set "init_states=${FS_SYNC_INITS:-10}" --jobs "${FS_SYNC_JOBS:-12}" \
-    --set "policy={name: pi05, config: {checkpoint: $RUNS/bc_small/checkpoint}}" \
-    --out "$STATE/base_sync" >"$STATE/sync.log" 2>&1
+  local n="${FS_SYNC_JOBS:-12}"
+  for i in $(seq 0 $((n - 1))); do
+    timeout "${FS_SYNC_S:-420}" "$FS" eval --config configs/sweeps/base_sync.yaml \
+      --set "init_states=${FS_SYNC_INITS:-10}" --jobs 1 --shard "$i/$n" --no-report \
+      --set "policy={name: pi05, config: {checkpoint: $RUNS/bc_small/checkpoint}}" \
+      --out "$STATE/base_sync" >"$STATE/sync.$i.log" 2>&1 &
+  done
+  wait
+  "$FS" eval merge "$STATE/base_sync" >"$STATE/sync.log" 2>&1
+  "$FS" report "$STATE/base_sync" >>"$STATE/sync.log" 2>&1
   tail -c 3000 "$STATE/sync.log" | tr '\r' '\n' | tail -12
+  cat "$STATE"/sync.*.log >>"$STATE/sync.log"
   cp "$STATE/sync.log" "$STATE/base_sync/"
   tar -cf "$STATE/base_sync.tar" -C "$STATE" base_sync && touch "$STATE/sync.done"
 }

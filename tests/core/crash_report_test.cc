@@ -13,8 +13,10 @@ void CrashHere() {
 
 TEST(CrashReportDeathTest, PrintsTheStackAndStillDiesOfTheSignal) {
   GTEST_FLAG_SET(death_test_style, "threadsafe");
-  EXPECT_EXIT(CrashHere(), testing::KilledBySignal(SIGSEGV),
-              "fatal signal SIGSEGV; stack of the crashing thread:\n(.|\n)*end of stack");
+  EXPECT_EXIT(
+      CrashHere(), testing::KilledBySignal(SIGSEGV),
+      "fatal signal SIGSEGV at pc 0x[0-9a-f]+, fault address 0x[0-9a-f]+ in [^\n]*; stack of "
+      "the crashing thread:\n(.|\n)*end of stack");
 }
 
 TEST(CrashReportDeathTest, NamesAbort) {

@@ -17,10 +17,9 @@ class ExpertSolves : public ::testing::TestWithParam<int> {};
 // strict expected failures: they are skipped while they fail, and the test fails as soon as one
 // passes, so this list only shrinks. TODO(foresight): empty it. #3
 const std::map<std::string, std::string>& KnownFailing() {
-  static const std::map<std::string, std::string> known = {
-      {"libero_goal/05_plate_to_stove_front",
-       "the push from the cabinet side puts the hand into the drawer handles"},
-  };
+  // Empty: the expert solves init state 0 of every task. A task whose expert breaks goes
+  // here with the reason, so the test still reports when it is fixed.
+  static const std::map<std::string, std::string> known = {};
   return known;
 }
 
