@@ -236,8 +236,26 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     return Vector3d(g[0], g[1], z);
   };
   segments_.push_back(Phase("approach " + object, above).Yaw(yaw0).Tol(0.015).Steps(70));
+  // The descent's action clip scales the xy correction down with the large z error, and the
+  // hand still carries the approach's speed: it can come down over 1 cm off, landing a finger on
+  // the object's top (a can knocked over, a box shoved). The fingertips (1.1 cm below the grip)
+  // wait 1.2 cm above the top until the xy error is under the phase's 6 mm tolerance (so the
+  // phase cannot end there), going back up over 8 mm; for 1 s at most, since at the far reach
+  // the hand can settle just over 6 mm off (a rim pinch still works from there).
+  const double hover_z = obj_pos0[2] + obj_info.height_m + 0.023;
+  auto hovering = std::make_shared<bool>(true);
+  auto hover_until = std::make_shared<double>(NAN);
+  auto descend = [grasp_world, site, hover_z, hovering, hover_until](const mjData* d) {
+    if (std::isnan(*hover_until)) *hover_until = d->time + 1.0;
+    Vector3d g = grasp_world(d);
+    const double e = (V3(d->site_xpos + 3 * site) - g).head<2>().norm();
+    if (e > 0.008) *hovering = true;
+    if (e < 0.006) *hovering = false;
+    if (*hovering && d->time < *hover_until) g[2] = std::max(g[2], hover_z);
+    return g;
+  };
   segments_.push_back(
-      Phase("descend", grasp_world).Yaw(yaw0).Clip(options_.fine_action).Tol(0.006).Steps(40));
+      Phase("descend", descend).Yaw(yaw0).Clip(options_.fine_action).Tol(0.006).Steps(50));
   segments_.push_back(Phase("grasp", Latch(grasp_world))
                           .Yaw(yaw0)
                           .Closed()
