@@ -47,4 +47,12 @@ double MaxGraspSkew(const std::string& category) {
   return it == kMaxSkew.end() ? 0.0 : it->second;
 }
 
+double MaxGraspShift(const std::string& category) {
+  // Half the long side less 2 cm: cream cheese 10.2 cm, butter 7.6, pudding 8.0.
+  static const std::map<std::string, double> kMaxShift = {
+      {"cream_cheese", 0.03}, {"butter", 0.018}, {"chocolate_pudding", 0.02}};
+  const auto it = kMaxShift.find(category);
+  return it == kMaxShift.end() ? 0.0 : it->second;
+}
+
 }  // namespace foresight::sim::expert

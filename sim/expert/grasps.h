@@ -25,6 +25,11 @@ GraspSpec GraspFor(const std::string& category);
 // categories that must be pinched square.
 double MaxGraspSkew(const std::string& category);
 
+// How far (m) a box may be pinched off its centre along its long side (the pads, 1.7 cm wide,
+// staying over 1 cm inside its ends), to move the hand away from a neighbour that a skew alone
+// does not clear. 0 for categories pinched at the centre only.
+double MaxGraspShift(const std::string& category);
+
 }  // namespace foresight::sim::expert
 
 #endif  // FORESIGHT_SIM_EXPERT_GRASPS_H_

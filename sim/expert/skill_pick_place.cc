@@ -66,15 +66,15 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
           (q.head<2>() - obj_pos0.head<2>()).norm() < info.horizontal_radius_m) {
         continue;  // the support under the object
       }
-      obstacles.push_back({q.head<2>(), 0.7 * info.horizontal_radius_m});
+      obstacles.push_back({q.head<2>(), info.horizontal_radius_m});
     }
   }
-  auto clearance_of = [&](const Eigen::Vector2d& p, double yaw) {
+  auto clearance_of = [&](const Eigen::Vector2d& p, double yaw, double radius_scale = 0.7) {
     const Eigen::Vector2d c(std::sin(yaw), -std::cos(yaw));
     double clearance = 0.3;
     for (const auto& [o, rad] : obstacles) {
       const double t = std::clamp((o - p).dot(c), -0.10, 0.10);
-      clearance = std::min(clearance, (p + t * c - o).norm() - rad);
+      clearance = std::min(clearance, (p + t * c - o).norm() - radius_scale * rad);
     }
     return clearance;
   };
@@ -116,6 +116,34 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     const double cy = std::cos(obj_yaw0), sy = std::sin(obj_yaw0);
     local =
         Vector3d(cy * g.point[0] - sy * g.point[1], sy * g.point[0] + cy * g.point[1], g.point[2]);
+    // A tall neighbour in line with the hand bar that the skew does not clear (the hand box
+    // is 2.5 cm wide on each side of the bar; a carton's corner reaches its full radius): pinch
+    // the box off centre along its long side, which moves the bar sideways past it
+    // (libero_10/1: the milk carton behind the cream cheese or the butter).
+    const double max_shift = expert::MaxGraspShift(obj_cat);
+    const Eigen::Vector2d along(std::cos(nominal), std::sin(nominal));
+    auto hand_clearance = [&](const Eigen::Vector2d& p, double y) {
+      return clearance_of(p, y, 1.0) - 0.025;
+    };
+    if (max_shift > 0 && hand_clearance(obj_pos0.head<2>(), hand_yaw) < 0.005) {
+      double best = -1e9;
+      double best_shift = 0;
+      for (double frac : {0.0, 0.5, -0.5, 1.0, -1.0}) {
+        for (double off : {0.0, 0.15, -0.15, 0.3, -0.3, 0.45, -0.45}) {
+          if (std::abs(off) > max_skew + 1e-9) continue;
+          const double y = WrapHalf(nominal + off);
+          const Eigen::Vector2d p = obj_pos0.head<2>() + frac * max_shift * along;
+          const double score =
+              std::min(hand_clearance(p, y), 0.01) - 0.01 * std::abs(off) - 0.005 * std::abs(frac);
+          if (score > best) {
+            best = score;
+            hand_yaw = y;
+            best_shift = frac * max_shift;
+          }
+        }
+      }
+      local.head<2>() += best_shift * along;
+    }
   }
   const Vector3d grasp_offset = local;  // world-aligned offset from the object origin
   const double grasp_z = g.point[2];    // grip height above the object origin
