@@ -269,8 +269,10 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
   // the object's top (a can knocked over, a box shoved). The fingertips (1.1 cm below the grip)
   // wait 1.2 cm above the top until the xy error is under the phase's 6 mm tolerance (so the
   // phase cannot end there), going back up over 8 mm; for 1 s at most, since at the far reach
-  // the hand can settle just over 6 mm off (a rim pinch still works from there).
-  const double hover_z = obj_pos0[2] + obj_info.height_m + 0.023;
+  // the hand can settle just over 6 mm off. A rim pinch goes straight down, as before: its
+  // fingers straddle a thin wall (and with the hover, libero_10/3's bowl more often sat where
+  // the bottom drawer then jammed on closing).
+  const double hover_z = g.rim_radius > 0 ? -1e9 : obj_pos0[2] + obj_info.height_m + 0.023;
   auto hovering = std::make_shared<bool>(true);
   auto hover_until = std::make_shared<double>(NAN);
   auto descend = [grasp_world, site, hover_z, hovering, hover_until](const mjData* d) {
@@ -282,8 +284,11 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     if (*hovering && d->time < *hover_until) g[2] = std::max(g[2], hover_z);
     return g;
   };
-  segments_.push_back(
-      Phase("descend", descend).Yaw(yaw0).Clip(options_.fine_action).Tol(0.006).Steps(50));
+  segments_.push_back(Phase("descend", descend)
+                          .Yaw(yaw0)
+                          .Clip(options_.fine_action)
+                          .Tol(0.006)
+                          .Steps(g.rim_radius > 0 ? 40 : 50));
   segments_.push_back(Phase("grasp", Latch(grasp_world))
                           .Yaw(yaw0)
                           .Closed()
