@@ -17,20 +17,14 @@ namespace foresight::sim {
 
 using Eigen::Vector3d;
 using expert::BodyAxis;
-using expert::BodyYaw;
 using expert::FromStart;
 using expert::HandleGeom;
-using expert::kDrawerSlideOutM;
 using expert::Latch;
 using expert::Nudge;
 using expert::Offset;
 using expert::Phase;
-using expert::PointSegmentDistance;
-using expert::TargetFn;
 using expert::TiltToward;
 using expert::V3;
-using expert::WrapHalf;
-using expert::WrapPi;
 using expert::YawForClosingAxis;
 
 void ScriptedExpert::AddOpenDrawer(const mjData* d, const std::string& region) {
