@@ -325,7 +325,12 @@ TEST_P(EachCategory, RegistryExtentsMatchGeometry) {
   mj_deleteData(d);
   EXPECT_NEAR(bottom, -info.bottom_offset_m, 0.001) << c << ": origin is not at the bottom";
   EXPECT_NEAR(top, info.height_m, 0.004) << c;
-  EXPECT_LE(radius, info.horizontal_radius_m + 0.002) << c;
+  // Walls of revolution are rings of boxes (MjcfWriter::CollisionRing), whose corners stand
+  // out of the circle through their outer faces by r (1 / cos(pi / n) - 1): 2.6% for the
+  // plate's 14-box outer lip (faces at 6.9 cm, corners at 7.13 cm). Allow a 14-box ring's
+  // overshoot at the outer edge, beside the 2 mm (coarser rings here sit further inside).
+  constexpr int kOuterRingBoxes = 14;
+  EXPECT_LE(radius, info.horizontal_radius_m / std::cos(M_PI / kOuterRingBoxes) + 0.002) << c;
   EXPECT_GE(radius, info.horizontal_radius_m - 0.012) << c;
 }
 
