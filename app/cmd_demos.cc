@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "app/command.h"
+#include "bench/sweep/sweep_config.h"
 #include "core/error.h"
 #include "sim/demos/demo_generator.h"
 #include "sim/tasks/task_registry.h"
@@ -50,14 +51,10 @@ void AddDemosCommand(CLI::App& root) {
       }
     }
     FS_CHECK(!tasks.empty(), "no tasks in suite '", *suite, "'");
-    int index = 0, count = 1;
-    char tail = 0;
-    FS_CHECK(std::sscanf(shard->c_str(), "%d/%d%c", &index, &count, &tail) == 2 && count >= 1 &&
-                 index >= 0 && index < count,
-             "--shard must be i/N with 0 <= i < N, got '", *shard, "'");
+    const Shard sh = ParseShard(*shard);
     std::vector<const sim::TaskSpec*> mine;
     for (size_t k = 0; k < tasks.size(); ++k) {
-      if (static_cast<int>(k % count) == index) mine.push_back(tasks[k]);
+      if (static_cast<int>(k % sh.count) == sh.index) mine.push_back(tasks[k]);
     }
     FS_CHECK(!mine.empty(), "--shard ", *shard, " selects none of the ", tasks.size(), " tasks");
     tasks = std::move(mine);
