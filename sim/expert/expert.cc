@@ -182,6 +182,8 @@ void ScriptedExpert::PlanAtoms(const mjData* d) {
             Vector3d spot;
             if (StagingSpot(d, obj, dest, &spot)) AddPickPlace(d, obj, atom, &spot);
             AddOpenDrawer(d, dest);
+          } else if (dest.substr(InstanceOf(dest).size() + 1) != "top_region") {
+            AddWidenDrawer(d, dest);
           }
         }
       }

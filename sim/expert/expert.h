@@ -16,7 +16,8 @@
 //                          with the hand pointing into the oven and slide it in (no room
 //                          above the mug for a hand pointing down);
 //   Close(microwave)    -> sweep the door shut by pushing its outer face along its arc;
-// atoms already true at the start are skipped, In(obj, closed drawer) opens the drawer first,
+// atoms already true at the start are skipped, In(obj, closed drawer) opens the drawer first
+// (In(obj, open lower drawer) pulls it out to its stop, hooking the bar from above),
 // and Close atoms run last (put the bowl in, then close the drawer). A few task oddities
 // (plate pushed rather than carried, book turned to fit the caddy) are handled per category.
 // Every motion is closed-loop P control on the grip-site pose with clipped actions; the hand
@@ -108,6 +109,10 @@ class ScriptedExpert {
   void AddPush(const mjData* d, const std::string& object, const std::string& region);
   void AddOpenDrawer(const mjData* d, const std::string& region_name);
   void AddCloseDrawer(const mjData* d, const std::string& region_name);
+  // Pulls an open drawer out to its stop unless it is there already: a bowl lowered into a
+  // lower drawer passes the handles of the closed drawers above only then (libero_10/3 starts
+  // with the bottom drawer 14-16 cm out; short of 15.8 cm the rim caught on the top handle).
+  void AddWidenDrawer(const mjData* d, const std::string& region_name);
   void AddTurnOn(const mjData* d, const std::string& stove);
   void AddCloseDoor(const mjData* d, const std::string& microwave);
   // In(mug, microwave region): the mug goes in sideways, held by its handle.

@@ -93,6 +93,43 @@ void ScriptedExpert::AddOpenDrawer(const mjData* d, const std::string& region) {
   last_yaw_ = yaw;
 }
 
+void ScriptedExpert::AddWidenDrawer(const mjData* d, const std::string& region) {
+  const int handle = HandleGeom(*scene_, region);
+  const int cab_body = scene_->index().Entity(InstanceOf(region)).body_id;
+  const int qadr = scene_->index().Articulation(region).qpos_adr[0];
+  // The slide stops at -0.16 m; within 1.5 mm of it a bowl clears the handles above.
+  constexpr double kWideM = -0.1585;
+  if (d->qpos[qadr] < kWideM) return;
+  const int gs = grip_site_;
+  const Vector3d ly = BodyAxis(d, cab_body, 1);
+  const Vector3d lx = BodyAxis(d, cab_body, 0);
+  // The closed fingers (thin side toward the drawer) go down into the 2.5 cm gap between the
+  // bar and the front panel, from above: the open drawer sticks out with nothing over it, and
+  // near the table a hand pointing into the cabinet would drag its lower finger on the table.
+  const double yaw = YawForClosingAxis(std::atan2(lx[1], lx[0]));
+  // Fingertips at the bar's height, halfway between its back face and the panel; the grip
+  // site is 1.1 cm above the fingertips.
+  auto gap = [handle, ly](const mjData* d) {
+    return Vector3d(V3(d->geom_xpos + 3 * handle) + 0.0185 * ly + Vector3d(0, 0, 0.009));
+  };
+  auto pull = [gs, ly, gap](const mjData* d) {
+    Vector3d t = V3(d->site_xpos + 3 * gs) - 0.03 * ly;
+    t[2] = gap(d)[2];
+    return t;
+  };
+  auto wide = [qadr](const mjData* d) { return d->qpos[qadr] < kWideM; };
+  segments_.push_back(Phase("widen drawer: above", Offset(gap, Vector3d(0, 0, 0.10)))
+                          .Yaw(yaw)
+                          .Closed()
+                          .Tol(0.015)
+                          .Steps(60));
+  segments_.push_back(
+      Phase("widen drawer: down", gap).Yaw(yaw).Closed().Clip(0.6).Precise().Tol(0.008).Steps(40));
+  segments_.push_back(
+      Phase("widen drawer: pull", pull).Yaw(yaw).Closed().Clip(0.4).Until(wide).Steps(40));
+  last_yaw_ = yaw;
+}
+
 void ScriptedExpert::AddCloseDrawer(const mjData* d, const std::string& region) {
   const int handle = HandleGeom(*scene_, region);
   const int cab_body = scene_->index().Entity(InstanceOf(region)).body_id;
