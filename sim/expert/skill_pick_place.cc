@@ -75,17 +75,32 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     }
     return clearance;
   };
+  // A rim pinch off a high support (a cabinet top) is at the edge of the arm's reach: the
+  // elbow straightens and the hand stops ~1 cm short of a far rim point (a poor pinch), and
+  // the hand cannot reach the carry height over the destination either (libero_spatial/9).
+  // There the hand takes the rim on the side facing the robot, and turns the object on the
+  // way so that it holds the rim on that side at the release too.
+  const bool far_reach = g.rim_radius > 0 && obj_pos0[2] > table_z + 0.15;
+  const Eigen::Vector2d base =
+      V3(d->xpos + 3 * scene_->model()->RequireId(mjOBJ_BODY, "robot0/base")).head<2>();
   if (g.rim_radius > 0 || g.free_yaw) {
     // Round objects: any yaw (and, for a rim pinch, either side of the rim); ties go to the
-    // yaw nearest the current one.
+    // yaw nearest the current one (at the far reach: to the rim point nearest the robot).
+    std::vector<double> yaws = {0.0, M_PI / 4, -M_PI / 4, M_PI / 2};
+    if (far_reach) {
+      const Eigen::Vector2d to_base = (base - obj_pos0.head<2>()).normalized();
+      yaws.push_back(std::atan2(-to_base[0], to_base[1]));  // closing axis toward the robot
+    }
     double best = -1e9;
-    for (double yaw : {0.0, M_PI / 4, -M_PI / 4, M_PI / 2}) {
+    for (double yaw : yaws) {
       const double y = WrapHalf(yaw);
       const Eigen::Vector2d c(std::sin(y), -std::cos(y));
       for (double sgn : {1.0, -1.0}) {
         if (g.rim_radius <= 0 && sgn < 0) continue;
         const Eigen::Vector2d p = obj_pos0.head<2>() + sgn * g.rim_radius * c;
-        const double score = clearance_of(p, y) - 0.02 * std::abs(WrapHalf(y - last_yaw_));
+        const double score =
+            clearance_of(p, y) -
+            (far_reach ? (p - base).norm() : 0.02 * std::abs(WrapHalf(y - last_yaw_)));
         if (score > best) {
           best = score;
           hand_yaw = y;
@@ -260,7 +275,11 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     const double z = std::isnan(*transit_z) ? g[2] + 0.08 : std::max(g[2] + 0.08, *transit_z);
     return Vector3d(g[0], g[1], z);
   };
-  segments_.push_back(Phase("approach " + object, above).Yaw(yaw0).Tol(0.015).Steps(70));
+  // At the far reach the hand must not come in fast: it overshoots outward on the way down,
+  // the elbow straightens past its singular point onto the limit of joint 4, and from there the
+  // arm cannot pull the hand back in.
+  segments_.push_back(
+      Phase("approach " + object, above).Yaw(yaw0).Tol(far_reach ? 0.005 : 0.015).Steps(70));
   // The descent's action clip scales the xy correction down with the large z error, and the
   // hand still carries the approach's speed: it can come down over 1 cm off, landing a finger on
   // the object's top (a can knocked over, a box shoved). The fingertips (1.1 cm below the grip)
@@ -272,10 +291,14 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
   const double hover_z = g.rim_radius > 0 ? -1e9 : obj_pos0[2] + obj_info.height_m + 0.023;
   auto hovering = std::make_shared<bool>(true);
   auto hover_until = std::make_shared<double>(NAN);
-  auto descend = [grasp_world, site, hover_z, hovering, hover_until](const mjData* d) {
+  auto descend = [grasp_world, site, hover_z, hovering, hover_until, far_reach](const mjData* d) {
     if (std::isnan(*hover_until)) *hover_until = d->time + 1.0;
     Vector3d g = grasp_world(d);
-    const double e = (V3(d->site_xpos + 3 * site) - g).head<2>().norm();
+    const Vector3d hand = V3(d->site_xpos + 3 * site);
+    const double e = (hand - g).head<2>().norm();
+    // At the far reach the hand drifts outward on a fast way down (and the clip scales the
+    // xy correction down): a target at most 1.5 cm below keeps the correction at full strength.
+    if (far_reach) g[2] = std::max(g[2], hand[2] - 0.015);
     if (e > 0.008) *hovering = true;
     if (e < 0.006) *hovering = false;
     if (*hovering && d->time < *hover_until) g[2] = std::max(g[2], hover_z);
@@ -339,6 +362,11 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     // hand stays clear of the handles above.
     const Vector3d lx = BodyAxis(d, index.Entity(dest_instance).body_id, 0);
     place_yaw = YawForClosingAxis(std::atan2(lx[1], lx[0]));
+  }
+  if (far_reach && !drawer_dest) {
+    const Eigen::Vector2d held = grasp_offset.head<2>();
+    const Eigen::Vector2d want = base - rel0.head<2>();
+    place_yaw += std::atan2(held[0] * want[1] - held[1] * want[0], held.dot(want));
   }
   auto over_release = [release, object_target, carry_z](const mjData* d) {
     const Vector3d r = release(d);
