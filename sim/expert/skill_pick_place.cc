@@ -75,12 +75,16 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     }
     return clearance;
   };
-  // A rim pinch off a high support (a cabinet top) is at the edge of the arm's reach: the
-  // elbow straightens and the hand stops ~1 cm short of a far rim point (a poor pinch), and
-  // the hand cannot reach the carry height over the destination either (libero_spatial/9).
-  // There the hand takes the rim on the side facing the robot, and turns the object on the
-  // way so that it holds the rim on that side at the release too.
-  const bool far_reach = g.rim_radius > 0 && obj_pos0[2] > table_z + 0.15;
+  // A rim pinch off a high support (a cabinet top) is at the edge of the arm's reach: on the
+  // way down the hand drifts outward, the elbow straightens past its singular point onto the
+  // limit of joint 4, and from there the arm cannot pull the hand back in: it stays ~1 cm past
+  // the rim point (a poor pinch) and past the carry waypoint over the destination, and the
+  // phases run to their step limits (libero_spatial/9). There the hand takes the rim on the
+  // side facing the robot, comes in slowly, and turns the object on the way so that it holds
+  // the rim on the robot's side at the release too. (Not in an open drawer: the drawer brings
+  // the object out to the robot.)
+  const bool far_reach = g.rim_radius > 0 && obj_pos0[2] > table_z + 0.15 &&
+                         !DrawerPullDirection(d, obj_pos0).has_value();
   const Eigen::Vector2d base =
       V3(d->xpos + 3 * scene_->model()->RequireId(mjOBJ_BODY, "robot0/base")).head<2>();
   if (g.rim_radius > 0 || g.free_yaw) {
@@ -275,9 +279,8 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     const double z = std::isnan(*transit_z) ? g[2] + 0.08 : std::max(g[2] + 0.08, *transit_z);
     return Vector3d(g[0], g[1], z);
   };
-  // At the far reach the hand must not come in fast: it overshoots outward on the way down,
-  // the elbow straightens past its singular point onto the limit of joint 4, and from there the
-  // arm cannot pull the hand back in.
+  // At the far reach the hand settles above the rim point before going down (it would carry
+  // its speed outward, past the elbow's singular point).
   segments_.push_back(
       Phase("approach " + object, above).Yaw(yaw0).Tol(far_reach ? 0.005 : 0.015).Steps(70));
   // The descent's action clip scales the xy correction down with the large z error, and the
