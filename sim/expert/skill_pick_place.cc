@@ -80,9 +80,9 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
   // limit of joint 4, and from there the arm cannot pull the hand back in: it stays ~1 cm past
   // the rim point (a poor pinch) and past the carry waypoint over the destination, and the
   // phases run to their step limits (libero_spatial/9). There the hand takes the rim on the
-  // side facing the robot, comes in slowly, and turns the object on the way so that it holds
-  // the rim on the robot's side at the release too. (Not in an open drawer: the drawer brings
-  // the object out to the robot.)
+  // side facing the robot with the hand leant outward, comes in slowly, and turns the object
+  // on the way so that it holds the rim on the robot's side at the release too. (Not in an open
+  // drawer: the drawer brings the object out to the robot.)
   const bool far_reach = g.rim_radius > 0 && obj_pos0[2] > table_z + 0.15 &&
                          !DrawerPullDirection(d, obj_pos0).has_value();
   const Eigen::Vector2d base =
@@ -163,6 +163,16 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
   }
   const Vector3d grasp_offset = local;  // world-aligned offset from the object origin
   const double grasp_z = g.point[2];    // grip height above the object origin
+  // At the far reach the fingers also lean 0.15 rad away from the robot (about the hand's x
+  // axis, as the closing axis points at the robot): that brings the wrist, 21 cm above the
+  // grip, 3 cm nearer the shoulder, clear of the elbow's singular point.
+  const double kTilt = 0.15;
+  auto tilt_at = [&](const Eigen::Vector2d& p) {
+    if (!far_reach) return Vector3d(Vector3d::Zero());
+    const Eigen::Vector2d o = (p - base).normalized();
+    return Vector3d(kTilt * Vector3d(o[0], o[1], 0).cross(Vector3d::UnitZ()));
+  };
+  const Vector3d pick_tilt = tilt_at((obj_pos0 + grasp_offset).head<2>());
 
   // Where the object's origin should be released.
   TargetFn release;
@@ -281,8 +291,11 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
   };
   // At the far reach the hand settles above the rim point before going down (it would carry
   // its speed outward, past the elbow's singular point).
-  segments_.push_back(
-      Phase("approach " + object, above).Yaw(yaw0).Tol(far_reach ? 0.005 : 0.015).Steps(70));
+  segments_.push_back(Phase("approach " + object, above)
+                          .Yaw(yaw0)
+                          .Tilt(pick_tilt)
+                          .Tol(far_reach ? 0.005 : 0.015)
+                          .Steps(70));
   // The descent's action clip scales the xy correction down with the large z error, and the
   // hand still carries the approach's speed: it can come down over 1 cm off, landing a finger on
   // the object's top (a can knocked over, a box shoved). The fingertips (1.1 cm below the grip)
@@ -309,11 +322,13 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
   };
   segments_.push_back(Phase("descend", descend)
                           .Yaw(yaw0)
+                          .Tilt(pick_tilt)
                           .Clip(options_.fine_action)
                           .Tol(0.006)
                           .Steps(g.rim_radius > 0 ? 40 : 50));
   segments_.push_back(Phase("grasp", Latch(grasp_world))
                           .Yaw(yaw0)
+                          .Tilt(pick_tilt)
                           .Closed()
                           .Clip(options_.fine_action)
                           .Hold(options_.grasp_close_steps));
@@ -352,7 +367,7 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     const Vector3d start = lift_start(d);
     return object_target(d, Vector3d(start[0], start[1], carry_z));
   };
-  segments_.push_back(Phase("lift", lift).Yaw(yaw0).Closed().Tol(0.02).Steps(50));
+  segments_.push_back(Phase("lift", lift).Yaw(yaw0).Tilt(pick_tilt).Closed().Tol(0.02).Steps(50));
 
   // The yaw the object should have when placed.
   double place_yaw = yaw0;
@@ -371,6 +386,7 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
     const Eigen::Vector2d want = base - rel0.head<2>();
     place_yaw += std::atan2(held[0] * want[1] - held[1] * want[0], held.dot(want));
   }
+  const Vector3d place_tilt = tilt_at(rel0.head<2>());
   auto over_release = [release, object_target, carry_z](const mjData* d) {
     const Vector3d r = release(d);
     return object_target(d, Vector3d(r[0], r[1], carry_z));
@@ -382,18 +398,22 @@ void ScriptedExpert::AddPickPlace(const mjData* d, const std::string& object, co
   };
   segments_.push_back(Phase("carry", over_release)
                           .Yaw(place_yaw)
+                          .Tilt(place_tilt)
                           .Closed()
                           .Tol(drawer_dest ? 0.006 : 0.012)
                           .Precise(drawer_dest)
                           .Steps(90));
   segments_.push_back(Phase("lower", at_release)
                           .Yaw(place_yaw)
+                          .Tilt(place_tilt)
                           .Closed()
                           .Clip(options_.fine_action)
                           .Precise(drawer_dest)
                           .Steps(50));
-  segments_.push_back(
-      Phase("release", FromStart(site)).Yaw(place_yaw).Hold(options_.release_steps));
+  segments_.push_back(Phase("release", FromStart(site))
+                          .Yaw(place_yaw)
+                          .Tilt(place_tilt)
+                          .Hold(options_.release_steps));
   last_yaw_ = place_yaw;
   AddRetreat(0.10);
 }
