@@ -30,6 +30,23 @@ void WriteHex(const char* label, std::uintptr_t v) {
   Write(buf);
 }
 
+// " in <object> +<offset> (<symbol>)" for a code address; false if no object maps it.
+bool WriteObject(std::uintptr_t addr) {
+  Dl_info dl;
+  if (addr == 0 || dladdr(reinterpret_cast<void*>(addr), &dl) == 0 || dl.dli_fname == nullptr) {
+    return false;
+  }
+  Write(" in ");
+  Write(dl.dli_fname);
+  WriteHex(" +", addr - reinterpret_cast<std::uintptr_t>(dl.dli_fbase));
+  if (dl.dli_sname != nullptr) {
+    Write(" (");
+    Write(dl.dli_sname);
+    Write(")");
+  }
+  return true;
+}
+
 void OnFatalSignal(int sig, siginfo_t* info, void* uctx) {
   Write("\nforesight: fatal signal ");
   Write(sig == SIGSEGV   ? "SIGSEGV"
@@ -49,20 +66,27 @@ void OnFatalSignal(int sig, siginfo_t* info, void* uctx) {
 #endif
   WriteHex(" at pc ", pc);
   WriteHex(", fault address ", reinterpret_cast<std::uintptr_t>(info->si_addr));
-  Dl_info dl;
-  if (pc != 0 && dladdr(reinterpret_cast<void*>(pc), &dl) != 0 && dl.dli_fname != nullptr) {
-    Write(" in ");
-    Write(dl.dli_fname);
-    WriteHex(" +", pc - reinterpret_cast<std::uintptr_t>(dl.dli_fbase));
-    if (dl.dli_sname != nullptr) {
-      Write(" (");
-      Write(dl.dli_sname);
-      Write(")");
+  if (!WriteObject(pc)) Write(" in no mapped object (JIT code?)");
+#if defined(__x86_64__)
+  // pc 0 is a call through a null function pointer: the return address on top of the stack
+  // names the caller. Otherwise the words above the stack pointer that point into mapped
+  // code approximate the call chain where the unwinder below cannot walk (JIT frames).
+  const auto* sp = reinterpret_cast<const std::uintptr_t*>(
+      static_cast<ucontext_t*>(uctx)->uc_mcontext.gregs[REG_RSP]);
+  if (sp != nullptr) {
+    Write("\nforesight: addresses into loaded objects on the stack above sp:");
+    int found = 0;
+    for (int i = 0; i < 512 && found < 12; ++i) {
+      Dl_info probe;
+      if (sp[i] < 4096 || dladdr(reinterpret_cast<void*>(sp[i]), &probe) == 0) continue;
+      WriteHex("\n  sp+", static_cast<std::uintptr_t>(i * 8));
+      WriteHex(": ", sp[i]);
+      WriteObject(sp[i]);
+      ++found;
     }
-  } else {
-    Write(" in no mapped object (JIT code?)");
   }
-  Write("; stack of the crashing thread:\n");
+#endif
+  Write("\nforesight: stack of the crashing thread:\n");
   void* frames[64];
   const int n = backtrace(frames, 64);
   backtrace_symbols_fd(frames, n, STDERR_FILENO);
