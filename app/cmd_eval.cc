@@ -19,6 +19,7 @@ struct EvalArgs {
   std::string config;
   std::vector<std::string> sets;
   int jobs = 2;
+  int batch = 0;  // 0 = the config's
   std::string shard = "0/1";
   std::string out;
   bool no_report = false;
@@ -29,7 +30,9 @@ struct EvalArgs {
 
 void RunEval(const EvalArgs& a) {
   const std::string path = RepoPath(a.config.empty() ? "configs/sweeps/default.yaml" : a.config);
-  const SweepConfig config = LoadSweepConfig(path, a.sets);
+  std::vector<std::string> sets = a.sets;
+  if (a.batch > 0) sets.push_back(StrCat("batch=", a.batch));
+  const SweepConfig config = LoadSweepConfig(path, sets);
   if (a.realtime) {
     RealtimeCompareOptions o;
     o.out_dir = a.out;
@@ -68,6 +71,8 @@ void AddEvalCommand(CLI::App& root) {
   cmd->add_option("--config", a->config, "sweep config (configs/sweeps/*.yaml)");
   cmd->add_option("--set", a->sets, "override a config key: key=value (YAML value), repeatable");
   cmd->add_option("--jobs,-j", a->jobs, "worker threads")->capture_default_str();
+  cmd->add_option("--batch", a->batch,
+                  "episodes per worker at once, policy calls batched (= --set batch=K)");
   cmd->add_option("--shard", a->shard, "run shard i of N (i/N)")->capture_default_str();
   cmd->add_option("--out", a->out, "run directory (default results/<name>)");
   cmd->add_flag("--no-report", a->no_report, "skip the report after the sweep");

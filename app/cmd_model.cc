@@ -5,8 +5,9 @@
 //   model dump-parity --config X  writes weights/inputs/outputs for policy/parity/parity.py
 #include <algorithm>
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,7 @@ struct ModelOptions {
   int threads = 1;
   int repeats = 20;
   int warmup = 3;
+  int batch = 1;
   std::uint64_t seed = 0;
   bool future = false;
   bool rtc = false;
@@ -80,8 +82,8 @@ double Median(std::vector<double> v) {
 
 void RunForward(const ModelOptions& o) {
   pi05::Pi05Config cfg = pi05::LoadPi05Config(RepoPath(o.config));
-  FS_CHECK(o.threads >= 1 && o.repeats >= 1 && o.warmup >= 0,
-           "model forward: --threads and --repeats must be >= 1, --warmup >= 0");
+  FS_CHECK(o.threads >= 1 && o.repeats >= 1 && o.warmup >= 0 && o.batch >= 1,
+           "model forward: --threads, --repeats and --batch must be >= 1, --warmup >= 0");
   engine::SetCpuThreads(o.threads);
   pi05::DeviceOptions dev = pi05::ParseDeviceOptions(o.device, o.dtype, "model forward");
   dev.engine = engine::ParseEngineOptions(o.engine, "model forward --engine");
@@ -114,21 +116,32 @@ void RunForward(const ModelOptions& o) {
     sync();
     const double c0 = ProcessCpuMs();
     const auto t0 = Clock::now();
-    auto prefix = policy->EncodePrefix(obs, prompt);
+    std::vector<std::unique_ptr<PrefixState>> prefixes = policy->EncodePrefixBatch(
+        std::vector<const Observation*>(o.batch, &obs), std::vector<std::string>(o.batch, prompt));
+    const PrefixState* prefix = prefixes[0].get();
     sync();
     const auto t1 = Clock::now();
     const double c1 = ProcessCpuMs();
-    FuturePrediction fut;
-    if (o.future) fut = policy->PredictFuture(*prefix, obs.proprio, ActionChunk(3, NoOpAction()));
+    std::vector<const PrefixState*> rows;
+    for (const auto& p : prefixes) rows.push_back(p.get());
+    std::vector<FuturePrediction> fut;
+    if (o.future) {
+      fut = policy->PredictFutureBatch(
+          rows, std::vector<Proprio>(o.batch, obs.proprio),
+          std::vector<ActionChunk>(o.batch, ActionChunk(3, NoOpAction())));
+    }
     sync();
     const auto t2 = Clock::now();
     const double c2 = ProcessCpuMs();
-    DenoiseRequest req;
-    req.noise_seed = static_cast<std::uint64_t>(i);
-    req.num_steps = cfg.num_denoise_steps;
-    req.future = o.future ? fut.tokens.get() : nullptr;
-    req.guidance = o.rtc ? &guidance : nullptr;
-    ActionChunk chunk = policy->Denoise(*prefix, req);
+    std::vector<DenoiseRequest> reqs(o.batch);
+    for (int b = 0; b < o.batch; ++b) {
+      reqs[b].noise_seed = static_cast<std::uint64_t>(i * o.batch + b);
+      reqs[b].num_steps = cfg.num_denoise_steps;
+      reqs[b].future = o.future ? fut[b].tokens.get() : nullptr;
+      reqs[b].guidance = o.rtc ? &guidance : nullptr;
+    }
+    const ActionChunk chunk =
+        o.batch == 1 ? policy->Denoise(*prefix, reqs[0]) : policy->DenoiseBatch(rows, reqs)[0];
     sync();
     const auto t3 = Clock::now();
     const double c3 = ProcessCpuMs();
@@ -142,13 +155,12 @@ void RunForward(const ModelOptions& o) {
     cpu_denoise.push_back(c3 - c2);
     cpu_total.push_back(c3 - c0);
   }
-  std::printf("model %s on %s (%s, engine %s): %d thread(s), %d repeats after %d warm-up, "
-              "%d denoise steps%s%s\n",
-              cfg.name.c_str(), dev.device.str().c_str(),
-              dev.dtype == torch::kBFloat16 ? "bf16" : "fp32", engine::EngineSpec(dev.engine).c_str(),
-              o.threads, o.repeats, o.warmup,
-              cfg.num_denoise_steps, o.future ? ", with future tokens" : "",
-              o.rtc ? ", RTC-guided" : "");
+  std::printf(
+      "model %s on %s (%s, engine %s): %d thread(s), %d repeats after %d warm-up, "
+      "%d denoise steps%s%s, batch %d (times are per batch)\n",
+      cfg.name.c_str(), dev.device.str().c_str(), dev.dtype == torch::kBFloat16 ? "bf16" : "fp32",
+      engine::EngineSpec(dev.engine).c_str(), o.threads, o.repeats, o.warmup, cfg.num_denoise_steps,
+      o.future ? ", with future tokens" : "", o.rtc ? ", RTC-guided" : "", o.batch);
   auto line = [](const char* n, const std::vector<double>& v) {
     std::printf("  %-26s median %8.2f ms   min %8.2f ms\n", n, Median(v),
                 *std::min_element(v.begin(), v.end()));
@@ -180,7 +192,10 @@ void AddModelCommand(CLI::App& root) {
   fwd->add_option("--repeats", opts->repeats, "Timed repetitions")->capture_default_str();
   fwd->add_option("--warmup", opts->warmup, "Untimed warm-up repetitions")->capture_default_str();
   fwd->add_option("--seed", opts->seed, "Weight seed")->capture_default_str();
-  fwd->add_flag("--future", opts->future, "Also run the correction module; denoise with its tokens");
+  fwd->add_option("--batch", opts->batch, "Observations per call (batched policy calls)")
+      ->capture_default_str();
+  fwd->add_flag("--future", opts->future,
+                "Also run the correction module; denoise with its tokens");
   fwd->add_flag("--rtc", opts->rtc, "RTC-guided denoising (one VJP per step)");
   fwd->add_option("--device", opts->device, "cpu, cuda or cuda:N")->capture_default_str();
   fwd->add_option("--dtype", opts->dtype, "fp32 (float32) or bf16 (bfloat16)")
@@ -198,7 +213,8 @@ void AddModelCommand(CLI::App& root) {
     std::printf("wrote %s\n", opts->out.c_str());
   });
 #else
-  cmd->callback([] { throw Error("model: this build has no libtorch (FORESIGHT_WITH_TORCH=OFF)"); });
+  cmd->callback(
+      [] { throw Error("model: this build has no libtorch (FORESIGHT_WITH_TORCH=OFF)"); });
 #endif
 }
 

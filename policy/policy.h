@@ -86,6 +86,32 @@ class Policy {
   // committed in between. Throws foresight::Error if !capabilities().future_correction.
   virtual FuturePrediction PredictFuture(const PrefixState& prefix, const Proprio& proprio,
                                          const ActionChunk& committed) = 0;
+
+  // Batched calls, for parallel environments (bench/runner/policy_batcher.h): element i of a
+  // result is what the single call on element i returns (to rounding: a batched forward may
+  // sum in another order). The defaults loop over the single calls; a policy overrides them
+  // when one batched forward costs less than n single ones.
+  virtual std::vector<std::unique_ptr<PrefixState>> EncodePrefixBatch(
+      const std::vector<const Observation*>& obs, const std::vector<std::string>& prompts) {
+    std::vector<std::unique_ptr<PrefixState>> out;
+    for (size_t i = 0; i < obs.size(); ++i) out.push_back(EncodePrefix(*obs[i], prompts[i]));
+    return out;
+  }
+  virtual std::vector<ActionChunk> DenoiseBatch(const std::vector<const PrefixState*>& prefixes,
+                                                const std::vector<DenoiseRequest>& requests) {
+    std::vector<ActionChunk> out;
+    for (size_t i = 0; i < prefixes.size(); ++i) out.push_back(Denoise(*prefixes[i], requests[i]));
+    return out;
+  }
+  virtual std::vector<FuturePrediction> PredictFutureBatch(
+      const std::vector<const PrefixState*>& prefixes, const std::vector<Proprio>& proprios,
+      const std::vector<ActionChunk>& committed) {
+    std::vector<FuturePrediction> out;
+    for (size_t i = 0; i < prefixes.size(); ++i) {
+      out.push_back(PredictFuture(*prefixes[i], proprios[i], committed[i]));
+    }
+    return out;
+  }
 };
 
 }  // namespace foresight

@@ -5,7 +5,9 @@ add_library(foresight_runner
   device_profile.cc
   episode_runner.cc
   init_store.cc
+  policy_batcher.cc
   policy_factory.cc
+  policy_pool.cc
   realtime_executor.cc
 )
 target_link_libraries(foresight_runner PUBLIC foresight_records foresight_schedulers

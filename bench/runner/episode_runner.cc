@@ -38,20 +38,16 @@ std::string FailureReason(const sim::Episode& episode) {
 }
 
 EpisodeRunner::EpisodeRunner(PolicySpec policy, RunnerOptions options)
-    : options_(std::move(options)) {
+    : EpisodeRunner(std::make_shared<PolicyPool>(std::move(policy), options.method_policies),
+                    options) {}
+
+EpisodeRunner::EpisodeRunner(std::shared_ptr<PolicyPool> pool, RunnerOptions options,
+                             PolicyBatcher* batcher, int member)
+    : options_(std::move(options)), pool_(std::move(pool)), batcher_(batcher), member_(member) {
   FS_CHECK(options_.control_hz > 0, "control_hz must be > 0, got ", options_.control_hz);
   FS_CHECK(options_.scene_cache_size >= 1, "scene_cache_size must be >= 1");
-  PolicySlot& def = slots_[""];
-  def.entry = FindPolicy(policy.name);
-  def.spec = std::move(policy);
-  def.policy = CreatePolicy(def.spec);
-  render_images_ = def.entry.needs_images || options_.force_render;
-  for (const auto& [method, spec] : options_.method_policies) {
-    PolicySlot& slot = slots_[method];
-    slot.entry = FindPolicy(spec.name);
-    slot.spec = spec;
-    render_images_ = render_images_ || slot.entry.needs_images;
-  }
+  FS_CHECK(pool_ != nullptr, "EpisodeRunner: no policy pool");
+  render_images_ = pool_->needs_images() || options_.force_render;
 }
 
 EpisodeRunner::~EpisodeRunner() = default;
@@ -73,16 +69,9 @@ sim::Episode& EpisodeRunner::StartFor(const sim::TaskSpec& task, int init_index)
   return *cache_.front().episode;
 }
 
-EpisodeRunner::PolicySlot& EpisodeRunner::SlotFor(const std::string& method) {
-  auto it = slots_.find(method);
-  return it != slots_.end() ? it->second : slots_.at("");
-}
-
 Policy& EpisodeRunner::PolicyForEpisode(const std::string& method) {
-  PolicySlot& slot = SlotFor(method);
-  if (!slot.policy || (slot.used && !slot.entry.reusable)) slot.policy = CreatePolicy(slot.spec);
-  slot.used = true;
-  return *slot.policy;
+  current_ = pool_->ForEpisode(method);
+  return *current_;
 }
 
 std::unique_ptr<Scheduler> EpisodeRunner::MakeScheduler(const EpisodeSpec& spec,
@@ -116,7 +105,9 @@ EpisodeRecord EpisodeRunner::Run(const EpisodeSpec& spec) {
   FillIdentity(spec, task, rec);
 
   sim::Episode& episode = StartFor(task, spec.init_index);
-  Policy& policy = PolicyForEpisode(spec.method);
+  Policy& target = PolicyForEpisode(spec.method);
+  std::unique_ptr<Policy> routed = batcher_ ? batcher_->Wrap(member_, target) : nullptr;
+  Policy& policy = routed ? *routed : target;
   std::unique_ptr<Scheduler> sched = MakeScheduler(spec, task.instruction, policy);
 
   const bool render = render_images_;

@@ -21,7 +21,9 @@
 #include <string>
 
 #include "bench/records/episode_record.h"
+#include "bench/runner/policy_batcher.h"
 #include "bench/runner/policy_factory.h"
+#include "bench/runner/policy_pool.h"
 #include "policy/schedulers/scheduler.h"
 #include "sim/tasks/episode.h"
 #include "sim/tasks/task_spec.h"
@@ -70,6 +72,10 @@ struct CachedStart {
 class EpisodeRunner {
  public:
   EpisodeRunner(PolicySpec policy, RunnerOptions options = {});
+  // A runner on a shared pool (options.method_policies is then unused: the pool has them),
+  // optionally as member `member` of `batcher`, whose calls it then routes through the batcher.
+  EpisodeRunner(std::shared_ptr<PolicyPool> pool, RunnerOptions options,
+                PolicyBatcher* batcher = nullptr, int member = 0);
   ~EpisodeRunner();
 
   // Runs one episode. Throws foresight::Error for bad specs (unknown task or method, a latency
@@ -80,7 +86,8 @@ class EpisodeRunner {
   // real-time executor, which drives the same episodes).
   sim::Episode& StartFor(const sim::TaskSpec& task, int init_index);
   // The policy for the next episode of `method` (its method_policies entry, else the default;
-  // a fresh one when the entry is not reusable).
+  // a fresh one when the entry is not reusable); valid until the next call. Not routed through
+  // the batcher.
   Policy& PolicyForEpisode(const std::string& method = "");
   // Scheduler for `spec` on the current policy, Reset for the episode; sets `ctx`.
   std::unique_ptr<Scheduler> MakeScheduler(const EpisodeSpec& spec, const std::string& prompt,
@@ -93,18 +100,13 @@ class EpisodeRunner {
   bool renders_images() const { return render_images_; }
 
  private:
-  struct PolicySlot {
-    PolicySpec spec;
-    PolicyEntry entry;
-    std::unique_ptr<Policy> policy;  // built on first use
-    bool used = false;
-  };
-  PolicySlot& SlotFor(const std::string& method);
-
   RunnerOptions options_;
   bool render_images_ = true;
-  std::map<std::string, PolicySlot> slots_;  // "" = the default policy
-  std::list<CachedStart> cache_;             // most recently used first
+  std::shared_ptr<PolicyPool> pool_;
+  std::shared_ptr<Policy> current_;  // the policy of the latest episode
+  PolicyBatcher* batcher_ = nullptr;
+  int member_ = 0;
+  std::list<CachedStart> cache_;  // most recently used first
   RunnerCounters counters_;
 };
 

@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "bench/records/episode_record.h"
 #include "bench/runner/device_profile.h"
@@ -144,9 +145,9 @@ SweepConfig LoadSweepConfig(const std::string& path, const std::vector<std::stri
 
 SweepConfig ParseSweepConfig(const YAML::Node& root, const std::string& file) {
   const YamlFields f(root, file);
-  f.RejectUnknown({"name", "seed", "control_hz", "max_policy_steps", "policy", "suites", "tasks",
-                   "init_states", "methods", "latency_steps", "expert_latency_steps", "device",
-                   "sync_latency_steps", "theta", "schedulers", "theta_ablation",
+  f.RejectUnknown({"name", "seed", "control_hz", "max_policy_steps", "batch", "policy", "suites",
+                   "tasks", "init_states", "methods", "latency_steps", "expert_latency_steps",
+                   "device", "sync_latency_steps", "theta", "schedulers", "theta_ablation",
                    "method_policies"});
   SweepConfig c;
   c.file = file;
@@ -160,6 +161,8 @@ SweepConfig ParseSweepConfig(const YAML::Node& root, const std::string& file) {
   c.max_policy_steps = f.Get<int>("max_policy_steps", 0);
   FS_CHECK(c.max_policy_steps >= 0, f.Where("max_policy_steps"), ": must be >= 0, got ",
            c.max_policy_steps);
+  c.batch = f.Get<int>("batch", 1);
+  FS_CHECK(c.batch >= 1 && c.batch <= 64, f.Where("batch"), ": must be in [1, 64], got ", c.batch);
   c.policy = ParsePolicySpec(f.Child("policy"));
   c.suites = Suites(f, "suites");
   c.tasks = IntList(f, "tasks", false, true);
@@ -252,6 +255,8 @@ std::string ResolvedSweepYaml(const SweepConfig& c) {
   n["seed"] = c.seed;
   n["control_hz"] = c.control_hz;
   n["max_policy_steps"] = c.max_policy_steps;
+  // Only when set, so unbatched runs keep the resolved config they had before batching.
+  if (c.batch != 1) n["batch"] = c.batch;
   n["policy"] = Canonical(PolicySpecToYaml(c.policy));
   for (const auto& [m, spec] : c.method_policies) {
     n["method_policies"][m] = Canonical(PolicySpecToYaml(spec));
@@ -401,6 +406,30 @@ std::vector<SweepPoint> ShardPoints(const std::vector<SweepPoint>& points, const
   for (size_t i = static_cast<size_t>(s.index); i < points.size();
        i += static_cast<size_t>(s.count)) {
     out.push_back(points[i]);
+  }
+  return out;
+}
+
+std::vector<std::vector<SweepPoint>> BatchGroups(const std::vector<SweepPoint>& points, int batch,
+                                                 const Shard& s) {
+  FS_CHECK(batch >= 1, "batch must be >= 1, got ", batch);
+  std::vector<const SweepPoint*> order;
+  for (const auto& p : points) order.push_back(&p);
+  auto key = [](const SweepPoint* p) {
+    const EpisodeSpec& e = p->spec;
+    return std::make_tuple(e.method, e.latency.latency_steps, e.latency.expert_latency_steps,
+                           e.theta.has_value(), e.theta.value_or(0.0));
+  };
+  std::stable_sort(order.begin(), order.end(),
+                   [&](const SweepPoint* a, const SweepPoint* b) { return key(a) < key(b); });
+  std::vector<std::vector<SweepPoint>> out;
+  const size_t n = (order.size() + batch - 1) / batch;
+  for (size_t g = static_cast<size_t>(s.index); g < n; g += static_cast<size_t>(s.count)) {
+    std::vector<SweepPoint> group;
+    for (size_t i = g * batch; i < std::min(order.size(), (g + 1) * batch); ++i) {
+      group.push_back(*order[i]);
+    }
+    out.push_back(std::move(group));
   }
   return out;
 }

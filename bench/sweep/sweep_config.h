@@ -4,6 +4,9 @@
 //   seed: 0                        # episode seed = SeedFor({seed, FNV(task id), init})
 //   control_hz: 20                 # environment control frequency (reaction_ms, Hz fields)
 //   max_policy_steps: 0            # cap per episode (0 = the task's limit); smoke runs only
+//   batch: 1                       # episodes a worker runs at once, policy calls batched
+//                                  # (bench/runner/policy_batcher.h); part of the result, as
+//                                  # a batched forward rounds differently: see BatchGroups
 //   policy: {name: scripted, config: {}}          # bench/runner/policy_factory.h
 //   method_policies:               # optional: a method's own policy instead of `policy`
 //     vlash: {name: pi05, config: {checkpoint: checkpoints/vlash_small}}
@@ -61,6 +64,7 @@ struct SweepConfig {
   std::uint64_t seed = 0;
   double control_hz = 20.0;
   int max_policy_steps = 0;  // 0 = the task's own step limit
+  int batch = 1;             // episodes per worker at once (1 = unbatched)
   PolicySpec policy;
   std::map<std::string, PolicySpec> method_policies;  // method -> its own policy
   std::vector<std::string> suites;
@@ -114,6 +118,13 @@ struct Shard {
 Shard ParseShard(const std::string& text);
 // The points of shard `s` (every N-th point starting at i): the shards partition the sweep.
 std::vector<SweepPoint> ShardPoints(const std::vector<SweepPoint>& points, const Shard& s);
+// The batch groups of shard `s` for batched workers (bench/runner/policy_batcher.h): the
+// points ordered stably by (method, Delta, Delta_ae, theta), so a group's episodes make the
+// same kinds of calls on the same policy, cut into groups of `batch`; shard s takes every N-th
+// group starting at i. A group is the unit that runs together, so its members' records depend
+// on the batch size but not on the shard count, the jobs or on resuming.
+std::vector<std::vector<SweepPoint>> BatchGroups(const std::vector<SweepPoint>& points, int batch,
+                                                 const Shard& s);
 
 // Checks every (method, Delta, Delta_ae, theta) combination by creating and resetting its
 // scheduler on the configured policy; throws Error naming the config file and combination.

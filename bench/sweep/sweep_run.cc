@@ -10,12 +10,16 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "bench/records/jsonl.h"
+#include "bench/runner/policy_batcher.h"
+#include "bench/runner/policy_pool.h"
 #include "core/error.h"
 #include "core/paths.h"
 #include "core/progress.h"
@@ -122,17 +126,29 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   const std::vector<SweepPoint> all = ExpandSweep(config);
   ValidateSweep(config, all);
   WriteConfig(config, sum.out_dir);
-  const std::vector<SweepPoint> points = ShardPoints(all, options.shard);
-  sum.total_points = static_cast<long long>(points.size());
+  // Units of work: single points, or with batch > 1 whole batch groups. A group with some
+  // points recorded runs whole again (its members' results depend on running together) but
+  // appends only the missing records.
+  std::vector<std::vector<SweepPoint>> units;
+  if (config.batch == 1) {
+    for (auto& p : ShardPoints(all, options.shard)) units.push_back({std::move(p)});
+  } else {
+    units = BatchGroups(all, config.batch, options.shard);
+  }
   sum.log_path = ShardLogPath(sum.out_dir, options.shard);
 
   std::set<std::string> completed;
   for (const auto& r : ReadRunRecords(sum.out_dir)) completed.insert(EpisodeKey(r));
-  std::vector<const SweepPoint*> todo;
-  for (const auto& p : points) {
-    if (completed.count(PointKey(p)) == 0) todo.push_back(&p);
+  std::vector<const std::vector<SweepPoint>*> todo;
+  long long missing = 0;
+  for (const auto& u : units) {
+    sum.total_points += static_cast<long long>(u.size());
+    long long left = 0;
+    for (const auto& p : u) left += completed.count(PointKey(p)) == 0 ? 1 : 0;
+    if (left > 0) todo.push_back(&u);
+    missing += left;
   }
-  sum.already_done = sum.total_points - static_cast<long long>(todo.size());
+  sum.already_done = sum.total_points - missing;
 
   EpisodeLogWriter writer(sum.log_path);
   std::mutex write_mu;
@@ -140,7 +156,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   std::atomic<long long> appended{0};
   std::atomic<bool> stop{false};
   std::exception_ptr error;
-  std::atomic<long long> steps{0}, renders{0};
+  std::atomic<long long> steps{0}, renders{0}, batch_calls{0}, batch_requests{0};
   std::unique_ptr<Progress> progress;
   if (options.progress) {
     progress = std::make_unique<Progress>(StrCat("eval ", config.name), sum.total_points,
@@ -149,28 +165,56 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   RunnerOptions ropt;
   ropt.control_hz = config.control_hz;
   ropt.max_policy_steps = config.max_policy_steps;
-  ropt.method_policies = config.method_policies;
+  // Runs one point and appends its record unless it was recorded before.
+  auto run_point = [&](EpisodeRunner& runner, const SweepPoint& point) {
+    EpisodeRecord rec = runner.Run(point.spec);
+    if (completed.count(PointKey(point)) > 0) return;
+    {
+      std::lock_guard<std::mutex> lock(write_mu);
+      if (stop) return;  // the hook fired in another worker: behave like a kill
+      writer.Append(rec);
+      const long long n = ++appended;
+      if (options.stop_after_episodes >= 0 && n >= options.stop_after_episodes) stop = true;
+    }
+    if (progress) {
+      progress->Advance(
+          1, StrCat(rec.method, " d=", rec.latency_steps, rec.success ? " ok" : " fail"));
+    }
+  };
   auto worker = [&] {
     try {
-      EpisodeRunner runner(config.policy, ropt);
-      while (!stop) {
-        const size_t i = next++;
-        if (i >= todo.size()) break;
-        EpisodeRecord rec = runner.Run(todo[i]->spec);
-        {
-          std::lock_guard<std::mutex> lock(write_mu);
-          if (stop) break;  // the hook fired in another worker: behave like a kill
-          writer.Append(rec);
-          const long long n = ++appended;
-          if (options.stop_after_episodes >= 0 && n >= options.stop_after_episodes) stop = true;
+      auto pool = std::make_shared<PolicyPool>(config.policy, config.method_policies);
+      std::vector<std::unique_ptr<EpisodeRunner>> runners;
+      if (config.batch == 1) {
+        EpisodeRunner runner(pool, ropt);
+        for (size_t i = next++; i < todo.size() && !stop; i = next++) {
+          run_point(runner, todo[i]->front());
         }
-        if (progress) {
-          progress->Advance(
-              1, StrCat(rec.method, " d=", rec.latency_steps, rec.success ? " ok" : " fail"));
-        }
+        steps += runner.counters().steps;
+        renders += runner.counters().renders;
+        return;
       }
-      steps += runner.counters().steps;
-      renders += runner.counters().renders;
+      PolicyBatcher batcher(config.batch);
+      for (int m = 0; m < config.batch; ++m) {
+        runners.push_back(std::make_unique<EpisodeRunner>(pool, ropt, &batcher, m));
+      }
+      const std::vector<SweepPoint>* unit = nullptr;
+      batcher.Run(
+          [&] {
+            const size_t i = next++;
+            if (stop || i >= todo.size()) return false;
+            unit = todo[i];
+            return true;
+          },
+          [&](int m) {
+            if (m < static_cast<int>(unit->size())) run_point(*runners[m], (*unit)[m]);
+          });
+      for (const auto& r : runners) {
+        steps += r->counters().steps;
+        renders += r->counters().renders;
+      }
+      batch_calls += batcher.counters().batched_calls;
+      batch_requests += batcher.counters().requests;
     } catch (...) {
       std::lock_guard<std::mutex> lock(write_mu);
       if (!error) error = std::current_exception();
@@ -196,6 +240,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   info["git_revision"] = GitRevision();
   info["machine"] = MachineDescription();
   info["jobs"] = options.jobs;
+  info["batch"] = config.batch;
   info["shard"] = StrCat(options.shard.index, "/", options.shard.count);
   info["policy"] = config.policy.name;
   info["points"] = sum.total_points;
@@ -205,6 +250,10 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   info["episodes_per_hour"] = sum.episodes_per_hour;
   info["policy_steps"] = sum.steps;
   info["renders"] = sum.renders;
+  if (config.batch > 1) {
+    // Mean requests per batched policy call: how full the batches were.
+    info["mean_batch"] = batch_calls > 0 ? static_cast<double>(batch_requests) / batch_calls : 0.0;
+  }
   std::ofstream f(sum.out_dir + "/run_info.jsonl", std::ios::app);
   f << info.dump() << "\n";
   return sum;

@@ -4,6 +4,9 @@
 name: default
 seed: 0
 control_hz: 20
+# Each worker runs 4 episodes at once and batches their policy calls: 24% less CPU per episode
+# than 1 on the 2-core VM (results/perf/harness.md); the records depend on it (BatchGroups).
+batch: 4
 # pi0.5 small trained here (checkpoints/README.md): BC for sync, naive async and RTC; VLASH and
 # the foresight methods get their own fine-tunes.
 policy: {name: pi05, config: {checkpoint: checkpoints/base_small}}

@@ -14,6 +14,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "policy/correction/correction.h"
 #include "policy/engine/engine.h"
@@ -30,7 +31,7 @@ struct DeviceOptions {
   // missing-initializer warning.
   DeviceOptions(torch::Device d, torch::ScalarType t, engine::EngineOptions e = {})
       : device(d), dtype(t), engine(e) {}
-  torch::Device device = torch::kCPU;      // cpu or cuda[:N]
+  torch::Device device = torch::kCPU;       // cpu or cuda[:N]
   torch::ScalarType dtype = torch::kFloat;  // kFloat or kBFloat16 (kDouble for tests)
   // kOptimized: EncodePrefix and unguided, unconditioned Denoise run through an optimized
   // engine (policy/engine); RTC guidance, future tokens and state conditioning keep the model's
@@ -66,6 +67,16 @@ class Pi05Policy : public Policy {
   ActionChunk Denoise(const PrefixState& prefix, const DenoiseRequest& request) override;
   FuturePrediction PredictFuture(const PrefixState& prefix, const Proprio& proprio,
                                  const ActionChunk& committed) override;
+  // One forward for n requests (rows stacked on the batch dimension). Denoise requests are
+  // grouped by what they carry (steps, future tokens, state, guidance), one forward per group.
+  // With the optimized engine (static batch-1 buffers) unconditioned calls loop instead.
+  std::vector<std::unique_ptr<PrefixState>> EncodePrefixBatch(
+      const std::vector<const Observation*>& obs, const std::vector<std::string>& prompts) override;
+  std::vector<ActionChunk> DenoiseBatch(const std::vector<const PrefixState*>& prefixes,
+                                        const std::vector<DenoiseRequest>& requests) override;
+  std::vector<FuturePrediction> PredictFutureBatch(
+      const std::vector<const PrefixState*>& prefixes, const std::vector<Proprio>& proprios,
+      const std::vector<ActionChunk>& committed) override;
 
   // Model-space inputs for one observation (exposed for tools and tests).
   PrefixInputs MakePrefixInputs(const Observation& obs, const std::string& prompt) const;
@@ -77,6 +88,10 @@ class Pi05Policy : public Policy {
   Pi05Model model_;
   correction::FutureCorrection correction_;
   InputProcessing processing_;
+  // Rows of one Denoise group: requests with the same steps and conditioning kinds.
+  std::vector<ActionChunk> DenoiseGroup(const std::vector<const PrefixState*>& prefixes,
+                                        const std::vector<const DenoiseRequest*>& requests);
+
   DeviceOptions dev_;
   std::unique_ptr<engine::Pi05Engine> engine_;  // only with dev_.engine.path == kOptimized
 };

@@ -1,5 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
 #include "core/error.h"
 #include "policy/pi05/pi05_policy.h"
 #include "tests/policy_model/test_util.h"
@@ -99,6 +104,63 @@ TEST(Pi05PolicyTest, StateConditioning) {
   auto pp = plain->EncodePrefix(Obs(), "pick");
   req.state = &s1;
   EXPECT_THROW(plain->Denoise(*pp, req), Error);
+}
+
+double MaxDiff(const ActionChunk& a, const ActionChunk& b) {
+  double d = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    for (int j = 0; j < kActionDim; ++j) d = std::max(d, std::abs(a[i][j] - b[i][j]));
+  }
+  return d;
+}
+
+// Batched calls (parallel environments) give each row what its single call gives.
+TEST(Pi05PolicyTest, BatchRowsMatchSingleCalls) {
+  for (bool state : {false, true}) {
+    auto policy = TinyPolicy(state);
+    const std::vector<Observation> obs = {Obs(1), Obs(2), Obs(3)};
+    const std::vector<std::string> prompts = {"pick up the bowl", "open", "put it on the plate"};
+    auto batch = policy->EncodePrefixBatch({&obs[0], &obs[1], &obs[2]}, prompts);
+    ASSERT_EQ(batch.size(), 3u);
+    std::vector<std::unique_ptr<PrefixState>> single;
+    for (int i = 0; i < 3; ++i) single.push_back(policy->EncodePrefix(obs[i], prompts[i]));
+
+    auto futures = policy->PredictFutureBatch({batch[0].get(), batch[1].get(), batch[2].get()},
+                                              {obs[0].proprio, obs[1].proprio, obs[2].proprio},
+                                              {ActionChunk(1), ActionChunk(3), ActionChunk(5)});
+    ASSERT_EQ(futures.size(), 3u);
+    InpaintGuidance g;
+    g.target.assign(6, Action{0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5});
+    g.weights = {1, 1, 1, 0.5, 0, 0};
+    // Rows of three kinds, interleaved: plain, future tokens, RTC guidance (+ state).
+    std::vector<DenoiseRequest> reqs(6);
+    for (int i = 0; i < 6; ++i) {
+      reqs[i].noise_seed = static_cast<std::uint64_t>(10 + i);
+      if (state) reqs[i].state = &obs[i % 3].proprio;
+    }
+    reqs[1].future = futures[1].tokens.get();
+    reqs[4].future = futures[2].tokens.get();
+    reqs[2].guidance = &g;
+    reqs[5].guidance = &g;
+    std::vector<const PrefixState*> rows = {batch[0].get(), batch[1].get(), batch[2].get(),
+                                            batch[1].get(), batch[2].get(), batch[0].get()};
+    std::vector<ActionChunk> got = policy->DenoiseBatch(rows, reqs);
+    ASSERT_EQ(got.size(), 6u);
+    for (int i = 0; i < 6; ++i) {
+      const int o = i == 5 ? 0 : (i < 3 ? i : i - 2);
+      DenoiseRequest r = reqs[i];
+      FuturePrediction f;
+      if (r.future != nullptr) {
+        f = policy->PredictFuture(*single[o], obs[o].proprio, ActionChunk(i == 1 ? 3 : 5));
+        EXPECT_NEAR(f.confidence, futures[i == 1 ? 1 : 2].confidence, 1e-5);
+        r.future = f.tokens.get();
+      }
+      EXPECT_LT(MaxDiff(got[i], policy->Denoise(*single[o], r)), 1e-5)
+          << "row " << i << " state " << state;
+    }
+    // A row differs from its neighbours: the batch does not mix rows.
+    EXPECT_GT(MaxDiff(got[0], got[3]), 1e-3);
+  }
 }
 
 }  // namespace

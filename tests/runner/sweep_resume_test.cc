@@ -6,10 +6,14 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <set>
+#include <string>
+#include <vector>
 
 #include "bench/records/jsonl.h"
 #include "bench/report/report.h"
+#include "bench/runner/policy_factory.h"
 #include "bench/sweep/sweep_run.h"
 #include "core/error.h"
 #include "tests/runner/test_util.h"
@@ -112,6 +116,81 @@ TEST(SweepResume, ResumedEqualsUninterrupted) {
   EXPECT_TRUE(std::filesystem::exists(root + "/full/per_task.csv"));
   EXPECT_TRUE(std::filesystem::exists(root + "/full/plots/theta_ablation.dat"));
   EXPECT_TRUE(std::filesystem::exists(root + "/full/plots/confidence_episode.gp"));
+}
+
+// The scripted policy, except that a batched PredictFuture shifts each confidence by 1e-3 x
+// the batch size, as a batched forward that rounds differently would: the records then show
+// which episodes shared batches.
+class BatchSensitivePolicy : public Policy {
+ public:
+  explicit BatchSensitivePolicy(std::unique_ptr<Policy> inner) : inner_(std::move(inner)) {}
+  PolicyCapabilities capabilities() const override { return inner_->capabilities(); }
+  std::unique_ptr<PrefixState> EncodePrefix(const Observation& obs,
+                                            const std::string& prompt) override {
+    return inner_->EncodePrefix(obs, prompt);
+  }
+  ActionChunk Denoise(const PrefixState& prefix, const DenoiseRequest& request) override {
+    return inner_->Denoise(prefix, request);
+  }
+  FuturePrediction PredictFuture(const PrefixState& prefix, const Proprio& proprio,
+                                 const ActionChunk& committed) override {
+    return inner_->PredictFuture(prefix, proprio, committed);
+  }
+  std::vector<FuturePrediction> PredictFutureBatch(const std::vector<const PrefixState*>& p,
+                                                   const std::vector<Proprio>& q,
+                                                   const std::vector<ActionChunk>& c) override {
+    std::vector<FuturePrediction> out = Policy::PredictFutureBatch(p, q, c);
+    for (auto& f : out) f.confidence += 1e-3 * static_cast<double>(out.size());
+    return out;
+  }
+
+ private:
+  std::unique_ptr<Policy> inner_;
+};
+
+const bool kBatchSensitiveRegistered = [] {
+  PolicyEntry scripted = FindPolicy("scripted");
+  RegisterPolicy({"batch_sensitive", "test: scripted with batch-dependent confidences",
+                  scripted.needs_images, true, [scripted](const YamlFields& f) {
+                    return std::make_unique<BatchSensitivePolicy>(scripted.create(f));
+                  }});
+  return true;
+}();
+
+// Batched workers run fixed groups of points: the records depend on the batch size, but not
+// on the jobs or on an interruption; with a policy whose batched calls are its single calls,
+// they equal the unbatched run's.
+TEST(SweepResume, BatchedRunsFixedGroups) {
+  ASSERT_TRUE(kBatchSensitiveRegistered);
+  const std::string root = testing::TempDir("batched");
+  const SweepConfig c = LoadSweepConfig(testing::WriteFile(root + "/c.yaml", kConfig));
+  const size_t n = ExpandSweep(c).size();
+  RunSweep(c, Opts(root + "/plain", 1));
+  const SweepConfig c3 = LoadSweepConfig(root + "/c.yaml", {"batch=3"});
+  SweepOptions o = Opts(root + "/batched", 2);
+  o.stop_after_episodes = 4;
+  EXPECT_EQ(RunSweep(c3, o).ran, 4);
+  o.stop_after_episodes = -1;
+  const SweepSummary s = RunSweep(c3, o);
+  EXPECT_TRUE(s.complete);
+  EXPECT_EQ(s.already_done + s.ran, static_cast<long long>(n));
+  EXPECT_EQ(Lines(root + "/batched"), Lines(root + "/plain"));
+
+  const SweepConfig sens =
+      LoadSweepConfig(root + "/c.yaml", {"policy={name: batch_sensitive}", "batch=3"});
+  RunSweep(sens, Opts(root + "/sens_b3_j1", 1));
+  SweepOptions two = Opts(root + "/sens_b3_j2", 2);
+  two.stop_after_episodes = 5;
+  RunSweep(sens, two);
+  two.stop_after_episodes = -1;
+  EXPECT_TRUE(RunSweep(sens, two).complete);
+  EXPECT_EQ(Lines(root + "/sens_b3_j2"), Lines(root + "/sens_b3_j1"));
+  const SweepConfig sens1 = LoadSweepConfig(root + "/c.yaml", {"policy={name: batch_sensitive}"});
+  RunSweep(sens1, Opts(root + "/sens_b1", 2));
+  EXPECT_NE(Lines(root + "/sens_b1"), Lines(root + "/sens_b3_j1"));
+  // A run directory keeps its batch size: resuming with another is a changed config.
+  EXPECT_THROW(RunSweep(LoadSweepConfig(root + "/c.yaml", {"batch=2"}), o), Error);
+  EXPECT_THROW(LoadSweepConfig(root + "/c.yaml", {"batch=0"}), Error);
 }
 
 }  // namespace
