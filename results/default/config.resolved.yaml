@@ -1,13 +1,14 @@
 # Resolved sweep config (every default explicit); rerun with
-#   foresight eval --config /tmp/fresh/out/default/config.resolved.yaml
-# source config: /tmp/fresh/configs/sweeps/default.yaml
-# git revision: 36718ac37b7f
+#   foresight eval --config /work/main/results/default/config.resolved.yaml
+# source config: /work/main/configs/sweeps/default.yaml
+# git revision: 9dfa6d1ebe12
 # machine: vm, 2 cores, Linux 6.18.44-fc-v1607 x86_64
-# started: 2026-12-13T22:36:37Z
+# started: 2026-12-14T04:49:08Z
 name: default
 seed: 0
 control_hz: 20
 max_policy_steps: 0
+batch: 4
 policy:
   name: pi05
   config:
