@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# Device tool, from the repository root with .gpu-debs carried: builds foresight and runs the
-# demo stage as scripts/gpu/pipeline_bg.sh does (14 jobs, resumed after every crash) for
-# PROBE_S seconds, to catch the segfault that only this machine shows. The binary's crash
-# report (core/crash_report.h) prints each crashing thread's stack into $OUT/demos.txt;
-# $OUT/stacks.txt collects them.
+# Device tool, from the repository root with .gpu-debs carried: builds foresight and runs
+# `foresight demos` (PROBE_JOBS, default 1 thread; resumed after every crash) for PROBE_S
+# seconds, to catch the segfault that only this machine shows (session 6: about one per task,
+# at pc 0, threads or not). The binary's crash report (core/crash_report.h) prints the pc, the
+# loaded-object addresses above sp (the caller of a null function pointer first) and the stack
+# into $OUT/demos.txt; $OUT/stacks.txt collects them.
 set -uo pipefail
 T0=$(date +%s)
-PROBE_S=${PROBE_S:-240}
+PROBE_S=${PROBE_S:-120}
 OUT="${OUT:-/tmp/out}"
 mkdir -p "$OUT"
 source scripts/gpu/env.sh
@@ -20,8 +21,8 @@ echo "build: $(( $(date +%s) - T0 )) s"
 end=$(( $(date +%s) + PROBE_S ))
 crashes=0
 while [ $(( end - $(date +%s) )) -gt 5 ]; do
-  timeout --signal=INT $(( end - $(date +%s) )) build-gpu/app/foresight demos --jobs 14 \
-    --per-task "${PROBE_PER_TASK:-10}" --out /tmp/probe_data --give-up-after 8 >>"$OUT/demos.txt" 2>&1
+  timeout --signal=INT $(( end - $(date +%s) )) build-gpu/app/foresight demos --jobs "${PROBE_JOBS:-1}" \
+    --per-task "${PROBE_PER_TASK:-3}" --out /tmp/probe_data --give-up-after 8 >>"$OUT/demos.txt" 2>&1
   rc=$?
   [ "$rc" -lt 128 ] && break
   crashes=$((crashes + 1))
