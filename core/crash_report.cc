@@ -47,6 +47,25 @@ bool WriteObject(std::uintptr_t addr) {
   return true;
 }
 
+#if defined(__x86_64__)
+// Lists the words above sp that point into loaded objects. It reads whole stack frames,
+// sanitizer redzones included, so AddressSanitizer must not instrument it.
+__attribute__((no_sanitize_address)) void ScanStack(const std::uintptr_t* sp) {
+  if (sp == nullptr) return;
+  Write("\nforesight: addresses into loaded objects on the stack above sp:");
+  int found = 0;
+  for (int i = 0; i < 512 && found < 12; ++i) {
+    const std::uintptr_t word = sp[i];
+    Dl_info probe;
+    if (word < 4096 || dladdr(reinterpret_cast<void*>(word), &probe) == 0) continue;
+    WriteHex("\n  sp+", static_cast<std::uintptr_t>(i * 8));
+    WriteHex(": ", word);
+    WriteObject(word);
+    ++found;
+  }
+}
+#endif
+
 void OnFatalSignal(int sig, siginfo_t* info, void* uctx) {
   Write("\nforesight: fatal signal ");
   Write(sig == SIGSEGV   ? "SIGSEGV"
@@ -71,20 +90,8 @@ void OnFatalSignal(int sig, siginfo_t* info, void* uctx) {
   // pc 0 is a call through a null function pointer: the return address on top of the stack
   // names the caller. Otherwise the words above the stack pointer that point into mapped
   // code approximate the call chain where the unwinder below cannot walk (JIT frames).
-  const auto* sp = reinterpret_cast<const std::uintptr_t*>(
-      static_cast<ucontext_t*>(uctx)->uc_mcontext.gregs[REG_RSP]);
-  if (sp != nullptr) {
-    Write("\nforesight: addresses into loaded objects on the stack above sp:");
-    int found = 0;
-    for (int i = 0; i < 512 && found < 12; ++i) {
-      Dl_info probe;
-      if (sp[i] < 4096 || dladdr(reinterpret_cast<void*>(sp[i]), &probe) == 0) continue;
-      WriteHex("\n  sp+", static_cast<std::uintptr_t>(i * 8));
-      WriteHex(": ", sp[i]);
-      WriteObject(sp[i]);
-      ++found;
-    }
-  }
+  ScanStack(reinterpret_cast<const std::uintptr_t*>(
+      static_cast<ucontext_t*>(uctx)->uc_mcontext.gregs[REG_RSP]));
 #endif
   Write("\nforesight: stack of the crashing thread:\n");
   void* frames[64];
