@@ -1,6 +1,15 @@
 #include "core/paths.h"
 
+#include <ftw.h>
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "core/error.h"
 
 #ifndef FORESIGHT_SOURCE_DIR
 #error "FORESIGHT_SOURCE_DIR must be defined by the build"
@@ -23,5 +32,36 @@ std::string RepoPath(const std::string& relative) {
 }
 
 std::string GitRevision() { return FORESIGHT_GIT_REVISION; }
+
+namespace {
+
+// nftw is C: its callback reports failure by return value, not by exception.
+thread_local std::string failed_path;
+thread_local int failed_errno = 0;
+
+int RemoveEntry(const char* path, const struct stat*, int, struct FTW*) {
+  if (std::remove(path) == 0) return 0;
+  failed_errno = errno;
+  failed_path = path;
+  return -1;
+}
+
+}  // namespace
+
+void RemoveTree(const std::string& path) {
+  struct stat st;
+  if (lstat(path.c_str(), &st) != 0) {
+    FS_CHECK(errno == ENOENT, path, ": cannot remove: ", std::strerror(errno));
+    return;
+  }
+  failed_path.clear();
+  failed_errno = 0;
+  // Depth first, so directories are empty when their turn comes.
+  if (nftw(path.c_str(), RemoveEntry, 16, FTW_DEPTH | FTW_PHYS) != 0) {
+    const int err = failed_errno != 0 ? failed_errno : errno;
+    throw Error(
+        StrCat(failed_path.empty() ? path : failed_path, ": cannot remove: ", std::strerror(err)));
+  }
+}
 
 }  // namespace foresight

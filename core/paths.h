@@ -16,6 +16,13 @@ std::string RepoPath(const std::string& relative);
 // The git revision the binary was built from ("unknown" outside a git checkout).
 std::string GitRevision();
 
+// Deletes `path` and everything under it, symlinks not followed; nothing to do if it does not
+// exist. Throws foresight::Error naming the entry it could not remove. Use it instead of
+// std::filesystem::remove_all: on the GPU machine the pip package's libtorch.so exports its own
+// std::filesystem::remove_all, the binary binds to it, and it calls a null function pointer
+// (the demo crash, one per task, found by session 6's probe).
+void RemoveTree(const std::string& path);
+
 }  // namespace foresight
 
 #endif  // FORESIGHT_CORE_PATHS_H_

@@ -15,5 +15,9 @@ check "schedulers/fake policies must not include torch or MuJoCo" \
   '#include *[<"](torch|ATen|c10|mujoco)' policy/schedulers policy/fake policy/policy.h core
 check "sim/ must not include policy/" '#include *"policy/' sim
 check "policy/ must not include sim/" '#include *"sim/' policy
+# The pip libtorch.so on the GPU machine exports a broken std::filesystem::remove_all that the
+# binary binds to (it calls a null function pointer): use core/paths.h RemoveTree.
+check "use RemoveTree (core/paths.h), not std::filesystem::remove_all" 'remove_all *\(' \
+  app bench core policy sim
 [ $fail -eq 0 ] && echo "lint: ok"
 exit $fail

@@ -196,7 +196,7 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
           }
           writer.Finish();
         }
-        fs::remove_all(parts);
+        RemoveTree(parts.string());
         std::lock_guard<std::mutex> lock(mu);
         ++report.tasks_done;
       } catch (const std::exception& e) {
