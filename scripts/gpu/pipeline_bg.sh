@@ -19,11 +19,10 @@ mkdir -p "$RUNS" "$DATA"
 stamp() { echo "[$(date -u +%T)] $*"; }
 
 stamp "demos"
-# One process per shard of the tasks, each with its own resume loop: on this machine a
-# rendering process segfaults about once per task, threads or not (session 6: 14 processes
-# with --jobs 1, 40 crashes for 40 tasks, every one at pc 0, a call through a null function
-# pointer), and never on the 2-core VM. `foresight demos` resumes from its per-attempt files,
-# so a crash costs one attempt; the crash report names the caller (addresses above sp).
+# One process per shard of the tasks, each with its own resume loop. Until session 6 every
+# process segfaulted once per task (the pip libtorch.so's exported std::filesystem::remove_all,
+# now replaced by RemoveTree); the resume loop stays as a safety net: `foresight demos`
+# resumes from its per-attempt files, so a crash costs one attempt.
 demo_end=$(( $(date +%s) + $(awk "BEGIN { print int(${FS_DEMO_MIN:-7} * 60) }") ))
 demo_shard() {  # demo_shard I N
   while [ $(( demo_end - $(date +%s) )) -gt 10 ]; do
