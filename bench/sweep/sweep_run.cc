@@ -181,20 +181,23 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
           1, StrCat(rec.method, " d=", rec.latency_steps, rec.success ? " ok" : " fail"));
     }
   };
+  auto add_counters = [&](const EpisodeRunner& runner) {
+    steps += runner.counters().steps;
+    renders += runner.counters().renders;
+  };
   auto worker = [&] {
     try {
       auto pool = std::make_shared<PolicyPool>(config.policy, config.method_policies);
-      std::vector<std::unique_ptr<EpisodeRunner>> runners;
       if (config.batch == 1) {
         EpisodeRunner runner(pool, ropt);
         for (size_t i = next++; i < todo.size() && !stop; i = next++) {
           run_point(runner, todo[i]->front());
         }
-        steps += runner.counters().steps;
-        renders += runner.counters().renders;
+        add_counters(runner);
         return;
       }
       PolicyBatcher batcher(config.batch);
+      std::vector<std::unique_ptr<EpisodeRunner>> runners;
       for (int m = 0; m < config.batch; ++m) {
         runners.push_back(std::make_unique<EpisodeRunner>(pool, ropt, &batcher, m));
       }
@@ -209,10 +212,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
           [&](int m) {
             if (m < static_cast<int>(unit->size())) run_point(*runners[m], (*unit)[m]);
           });
-      for (const auto& r : runners) {
-        steps += r->counters().steps;
-        renders += r->counters().renders;
-      }
+      for (const auto& r : runners) add_counters(*r);
       batch_calls += batcher.counters().batched_calls;
       batch_requests += batcher.counters().requests;
     } catch (...) {
