@@ -35,7 +35,9 @@ if [ ! -f "$STATE/started" ]; then
   cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}" >"$STATE/cmake.log" 2>&1 ||
     { tail -30 "$STATE/cmake.log"; exit 1; }
   t=$(date +%s)
-  cmake --build build-gpu -j16 --target foresight policy_device_test policy_model_test -- -k 0 \
+  targets=(foresight)  # the CUDA tests only when the model check runs (saves build time)
+  [ "${FS_SKIP_MODEL_CHECK:-0}" != 1 ] && targets+=(policy_device_test policy_model_test)
+  cmake --build build-gpu -j16 --target "${targets[@]}" -- -k 0 \
     >"$STATE/build.log" 2>&1 || { grep -E "error|FAILED" "$STATE/build.log" | head -30; }
   echo "build: $(( $(date +%s) - t )) s"
   [ -x build-gpu/app/foresight ] || { tail -40 "$STATE/build.log"; exit 1; }
