@@ -1,11 +1,14 @@
 // Adds "pi05" to the policy factory: a checkpoint trained by `foresight train` (or exported in
-// its layout), run on the CPU with libtorch. The factory itself stays torch-free; only this
-// binary links both.
+// its layout), run with libtorch on the CPU (default) or a CUDA device. The factory itself stays
+// torch-free; only this binary links both.
 //
 //   policy: {name: pi05, config: {checkpoint: checkpoints/base_small, threads: 1}}
 //     checkpoint  directory with model.safetensors (+ correction.safetensors), required
 //     threads     intra-op threads for libtorch, process-wide (default 1: sweeps parallelise
 //                 over episodes, one worker per core)
+//     device      cpu (default), cuda or cuda:N: on a GPU, run the sweep with `batch` > 1 so
+//                 that parallel environments share one forward
+//     dtype       fp32 (default) or bf16
 #include <string>
 
 #include "bench/runner/policy_factory.h"
@@ -16,26 +19,29 @@
 #include <torch/torch.h>
 
 #include "policy/engine/cpu_threads.h"
+#include "policy/pi05/pi05_policy.h"
 #include "policy/train/checkpoint.h"
 
 namespace foresight::app {
 namespace {
 
 std::unique_ptr<Policy> MakePi05FromCheckpoint(const YamlFields& f) {
-  f.RejectUnknown({"checkpoint", "threads"});
+  f.RejectUnknown({"checkpoint", "threads", "device", "dtype"});
   const std::string dir = f.Get<std::string>("checkpoint");
   const int threads = f.Get<int>("threads", 1);
   FS_CHECK(threads >= 1, f.Where("threads"), ": must be >= 1, got ", threads);
   engine::SetCpuThreads(threads);
+  const pi05::DeviceOptions dev = pi05::ParseDeviceOptions(
+      f.Get<std::string>("device", "cpu"), f.Get<std::string>("dtype", "fp32"), f.Where("device"));
   try {
-    return train::LoadTrainedPolicy(RepoPath(dir));
+    return train::LoadTrainedPolicy(RepoPath(dir), dev);
   } catch (const Error& e) {
     throw Error(StrCat(f.Where("checkpoint"), ": ", e.what()));
   }
 }
 
 const bool kRegistered = [] {
-  RegisterPolicy({"pi05", "trained pi0.5 checkpoint (libtorch, CPU)", /*needs_images=*/true,
+  RegisterPolicy({"pi05", "trained pi0.5 checkpoint (libtorch, CPU or CUDA)", /*needs_images=*/true,
                   /*reusable=*/true, &MakePi05FromCheckpoint});
   return true;
 }();

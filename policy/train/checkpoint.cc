@@ -211,7 +211,8 @@ void LoadCheckpointWeights(const CheckpointInfo& info, const pi05::Pi05Config& e
                             weights::Layout::kForesight);
 }
 
-std::unique_ptr<pi05::Pi05Policy> LoadTrainedPolicy(const std::string& dir) {
+std::unique_ptr<pi05::Pi05Policy> LoadTrainedPolicy(const std::string& dir,
+                                                    const pi05::DeviceOptions& dev) {
   CheckpointInfo info = ReadCheckpointInfo(dir);
   const pi05::Pi05Config& cfg = info.model_config;
   pi05::Pi05Model model(cfg);
@@ -223,7 +224,7 @@ std::unique_ptr<pi05::Pi05Policy> LoadTrainedPolicy(const std::string& dir) {
   LoadCheckpointWeights(info, cfg, *model, info.has_correction ? corr.get() : nullptr);
   auto tok = text::LoadTokenizerConfig(RepoPath(info.tokenizer_config));
   return std::make_unique<pi05::Pi05Policy>(model, corr,
-                                            MakeTrainedInputProcessing(info.norm_stats, tok));
+                                            MakeTrainedInputProcessing(info.norm_stats, tok), dev);
 }
 
 }  // namespace foresight::train

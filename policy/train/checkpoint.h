@@ -65,7 +65,10 @@ void LoadCheckpointWeights(const CheckpointInfo& info, const pi05::Pi05Config& e
 
 // The checkpoint's own config, weights, norm stats and tokenizer as a ready policy (correction
 // module attached when the checkpoint has one).
-std::unique_ptr<pi05::Pi05Policy> LoadTrainedPolicy(const std::string& dir);
+// `dev` places the model (default: CPU, fp32); the weights load on the CPU first, so a
+// checkpoint gives the same policy on every device up to the device's arithmetic.
+std::unique_ptr<pi05::Pi05Policy> LoadTrainedPolicy(const std::string& dir,
+                                                    const pi05::DeviceOptions& dev = {});
 
 }  // namespace foresight::train
 

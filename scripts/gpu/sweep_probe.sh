@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# One device call: can the GPU machine render with EGL (scripts/gpu/egl_probe.py), and what
+# harness throughput does a sharded, batched CUDA sweep reach there (for planning the full sweep)?
+# Needs .gpu-debs carried and checkpoints/base_small in the tree (move vlash_small and
+# foresight_small aside: the tree must stay under 64 MiB). Env: PROBE_SWEEP_S (default 200),
+# PROBE_PROCS (12), PROBE_BATCH (8), PROBE_DTYPE (bf16). Writes $OUT/{egl.txt,sweep.md,sweep.tar}.
+set -uo pipefail
+OUT="${OUT:-/tmp/out}"
+mkdir -p "$OUT"
+source scripts/gpu/env.sh
+nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader
+python3 scripts/gpu/egl_probe.py >"$OUT/egl.txt" 2>&1
+echo "egl probe rc $?"; tail -4 "$OUT/egl.txt"
+t=$(date +%s)
+cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}" >/tmp/cmake.log 2>&1 ||
+  { tail -30 /tmp/cmake.log; exit 1; }
+cmake --build build-gpu -j16 --target foresight >/tmp/build.log 2>&1 || { grep -E "error" /tmp/build.log | head; exit 1; }
+echo "build: $(( $(date +%s) - t )) s"
+n=${PROBE_PROCS:-12}
+cfg=/tmp/sweep_probe.yaml
+cat >"$cfg" <<YAML
+name: sweep_probe
+seed: 0
+control_hz: 20
+policy: {name: pi05, config: {checkpoint: checkpoints/base_small, device: cuda, dtype: ${PROBE_DTYPE:-bf16}}}
+suites: [libero_spatial, libero_object, libero_goal, libero_10]
+tasks: all
+init_states: 2
+methods: [sync, naive_async, rtc]
+latency_steps: [1, 5, 9]
+sync_latency_steps: [0]
+batch: ${PROBE_BATCH:-8}
+YAML
+t=$(date +%s)
+for i in $(seq 0 $((n - 1))); do
+  timeout "${PROBE_SWEEP_S:-200}" build-gpu/app/foresight eval --config "$cfg" --jobs 1 \
+    --shard "$i/$n" --no-report --out /tmp/sweep_probe >/tmp/sweep.$i.log 2>&1 &
+done
+wait
+wall=$(( $(date +%s) - t ))
+build-gpu/app/foresight eval merge /tmp/sweep_probe >/tmp/merge.log 2>&1
+eps=$(cat /tmp/sweep_probe/episodes.jsonl 2>/dev/null | wc -l)
+{
+  echo "# GPU sweep probe"
+  echo "$(nvidia-smi --query-gpu=name --format=csv,noheader), $(nproc) cores, git $(git rev-parse --short HEAD 2>/dev/null)"
+  echo "$n processes x batch ${PROBE_BATCH:-8}, dtype ${PROBE_DTYPE:-bf16}: $eps episodes in $wall s = $(( eps * 3600 / (wall > 0 ? wall : 1) )) episodes/h"
+  grep -h "error\|Error" /tmp/sweep.*.log | head -5
+  tail -c 400 /tmp/sweep.0.log | tr '\r' '\n' | tail -3
+} | tee "$OUT/sweep.md"
+tar -cf "$OUT/sweep.tar" -C /tmp sweep_probe sweep.0.log merge.log 2>/dev/null
+ls -la "$OUT"
