@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "core/rng.h"
+#include "policy/schedulers/lazy_observation.h"
 #include "sim/tasks/task_registry.h"
 
 namespace foresight {
@@ -83,13 +84,12 @@ class SnapshotObservation final : public ObservationSource {
   Observation obs_;
 };
 
-// Times one full and one expert-only request on `obs`; returns {full_ms, expert_ms}.
-std::pair<double, double> TimeRequests(Policy& policy, const Observation& obs,
-                                       const std::string& prompt, std::uint64_t seed) {
+// Times one expert-only request (PredictFuture if the policy has one, then Denoise) on `obs`.
+double TimeExpertRequest(Policy& policy, const Observation& obs, const std::string& prompt,
+                         std::uint64_t seed) {
   const PolicyCapabilities caps = policy.capabilities();
-  const auto t0 = Clock::now();
   auto prefix = policy.EncodePrefix(obs, prompt);
-  const auto t1 = Clock::now();
+  const auto t0 = Clock::now();
   std::unique_ptr<FutureTokens> future;
   if (caps.future_correction) {
     ActionChunk committed(static_cast<size_t>(std::max(1, caps.chunk_len / 2)), NoOpAction());
@@ -101,8 +101,40 @@ std::pair<double, double> TimeRequests(Policy& policy, const Observation& obs,
   // A VLASH model needs a state; the current one times the same as a predicted future one.
   if (caps.state_conditioning) req.state = &obs.proprio;
   policy.Denoise(*prefix, req);
-  const auto t2 = Clock::now();
-  return {Ms(t2 - t0), Ms(t2 - t1)};
+  return Ms(Clock::now() - t0);
+}
+
+// The episode's own scheduler on the virtual clock from the reset state, each request timed
+// as the real loop times it: from the step to the chunk, rendering included, with the calls
+// this scheduler makes (RTC's guided denoising, foresight's correction, Algorithm 1's
+// expert-only reruns). A plain request timed on a pre-rendered observation (session 6's
+// calibration) planned Delta 1 where real requests took 2 periods. The first request warms
+// caches and is not counted. Returns the max {full, expert-only} ms (0 for a kind not seen);
+// leaves the episode reset.
+std::pair<double, double> DryRunRequestMs(EpisodeRunner& runner, sim::Episode& episode,
+                                          const EpisodeSpec& spec, const sim::TaskSpec& task,
+                                          Policy& policy, bool render, int requests) {
+  std::unique_ptr<Scheduler> sched = runner.MakeScheduler(spec, task.instruction, policy);
+  LazyObservation obs([&episode, render] { return episode.Observe(render); },
+                      [&episode] { return episode.Observe(false).proprio; });
+  episode.Reset();
+  double full = 0, expert = 0;
+  int seen = 0;
+  constexpr std::int64_t kMaxSteps = 400;  // a scheduler that stops asking ends the dry run
+  for (std::int64_t k = 0; k < kMaxSteps && seen <= requests && !episode.done(); ++k) {
+    obs.BeginStep();
+    const size_t before = sched->stats().requests.size();
+    const auto t0 = Clock::now();
+    const Action a = sched->Step(k, obs);
+    const double ms = Ms(Clock::now() - t0);
+    if (sched->stats().requests.size() > before && seen++ > 0) {
+      double& m = sched->stats().requests.back().kind == RequestKind::kFull ? full : expert;
+      m = std::max(m, ms);
+    }
+    episode.Step(a);
+  }
+  episode.Reset();
+  return {full, expert};
 }
 
 SchedulerStats TruncateStats(const SchedulerStats& s, std::int64_t steps) {
@@ -128,6 +160,7 @@ nlohmann::json ToJson(const RealtimeStats& s) {
   nlohmann::json j;
   j["planned_latency_steps"] = s.planned_latency_steps;
   j["planned_expert_latency_steps"] = s.planned_expert_latency_steps;
+  j["startup_request_ms"] = s.startup_request_ms;
   j["full_request_ms"] = s.full_request_ms;
   j["expert_request_ms"] = s.expert_request_ms;
   j["mean_effective_delta"] = s.mean_effective_delta;
@@ -156,12 +189,13 @@ RealtimeResult RunRealtimeEpisode(EpisodeRunner& runner, const EpisodeSpec& spec
   episode.Reset();
   EpisodeSpec spec = spec_in;
   if (options.calibrate) {
-    const Observation first = episode.Observe(render);
-    double full_ms = 0, expert_ms = 0;
-    for (int i = 0; i < options.calibration_calls; ++i) {
-      auto [f, e] = TimeRequests(policy, first, task.instruction, SeedFor({spec.seed, 0xCA11u}));
-      full_ms = std::max(full_ms, f);
-      expert_ms = std::max(expert_ms, e);
+    auto [full_ms, expert_ms] =
+        DryRunRequestMs(runner, episode, spec, task, policy, render, options.calibration_calls);
+    // Schedulers other than Algorithm 1 make no expert-only requests; Delta_ae still gets a
+    // measured value (it is recorded, and foresight_sched may not rerun in the dry run).
+    if (expert_ms == 0) {
+      expert_ms = TimeExpertRequest(policy, episode.Observe(render), task.instruction,
+                                    SeedFor({spec.seed, 0xCA11u}));
     }
     // A real request always lands at a later tick than it was issued: at least 1 step.
     spec.latency.latency_steps = std::max(1, CeilSteps(full_ms * options.calibration_margin, hz));
@@ -286,7 +320,12 @@ RealtimeResult RunRealtimeEpisode(EpisodeRunner& runner, const EpisodeSpec& spec
   RealtimeStats& st = result.stats;
   st.ticks = static_cast<int>(tick);
   double sum_d = 0, sum_ae = 0;
-  for (const auto& [kind, ms] : timings) {
+  for (size_t i = 0; i < timings.size(); ++i) {
+    const auto& [kind, ms] = timings[i];
+    if (i == 0) {
+      st.startup_request_ms = ms;
+      continue;
+    }
     const int d = CeilSteps(ms, hz);
     if (kind == RequestKind::kFull) {
       st.full_request_ms.push_back(ms);

@@ -13,8 +13,9 @@
 //     executed the actions of steps < k, and renders from the control thread's snapshot of k
 //     in its own Env copy (its own GL context).
 // The scheduler plans with Delta / Delta_ae given in the spec, or, with calibrate = true,
-// measured before the episode from real policy calls on the first observation (ceil of the
-// wall time in control periods, as LatencyFromProfile). Every request's real duration is
+// measured before the episode by a short virtual-clock dry run of the same scheduler from the
+// reset state, timing its requests as the real loop does (ceil of the slowest in control
+// periods, as LatencyFromProfile). Every request's real duration is
 // recorded; its ceiling in periods is the effective Delta. When no request overruns its plan,
 // the executed actions, observations and the record equal the virtual-clock runner's with the
 // same Delta (tested).
@@ -32,14 +33,21 @@ namespace foresight {
 struct RealtimeOptions {
   double control_hz = 20.0;   // wall-clock tick rate (may differ from the env's nominal 20 Hz)
   bool calibrate = true;      // measure Delta / Delta_ae before the episode (else use the spec's)
-  int calibration_calls = 3;  // timed request pairs for calibration (the max is used)
-  double calibration_margin = 1.0;  // calibrated ms are multiplied by this before the ceiling
+  int calibration_calls = 3;  // requests timed in the dry run after one warm-up (max is used)
+  // Calibrated ms are multiplied by this before the ceiling. 1.25: on the 2-core dev VM,
+  // requests inside the real loop (control thread beside, render copy of the scene) ran
+  // 10-20% slower than the same scheduler's requests in the dry run (median 58-72 ms against
+  // <= 50 ms), so margin 1.0 planned Delta 1 where they took 2 periods.
+  double calibration_margin = 1.25;
 };
 
 struct RealtimeStats {
-  int planned_latency_steps = 0;          // Delta the scheduler planned with
-  int planned_expert_latency_steps = 0;   // Delta_ae
-  std::vector<double> full_request_ms;    // wall time of each full request (obs -> chunk)
+  int planned_latency_steps = 0;         // Delta the scheduler planned with
+  int planned_expert_latency_steps = 0;  // Delta_ae
+  // The step-0 request, which the robot waits for before it starts (the render copy's first
+  // GL use, a new thread): kept out of the lists and the effective-Delta figures below.
+  double startup_request_ms = 0.0;
+  std::vector<double> full_request_ms;    // wall time of each later full request (obs -> chunk)
   std::vector<double> expert_request_ms;  // of each expert-only request
   double mean_effective_delta = 0.0;      // mean ceil(full_request_ms * hz / 1000)
   int max_effective_delta = 0;

@@ -114,7 +114,9 @@ RealtimeCompareSummary RunRealtimeComparison(const SweepConfig& config,
     << MachineDescription() << ", git " << GitRevision() << ".\n\n"
     << "The real-time run plans with the Δ calibrated from measured policy calls; the "
        "virtual-clock run uses that same Δ. With no stall ticks (every request finished "
-       "within its planned Δ) the two records must be identical.\n\n"
+       "within its planned Δ) the two records must be identical. Request times and effective Δ "
+       "leave out each episode's step-0 request, which the robot waits for before it starts "
+       "(in realtime.jsonl as startup_request_ms).\n\n"
     << md;
   return sum;
 }
