@@ -44,6 +44,12 @@ class SnapshotObservation final : public ObservationSource {
   SnapshotObservation(Shared& shared, const sim::Env& env, const sim::TaskScene& scene, bool render)
       : shared_(shared), shadow_(env), scene_(scene), render_(render) {}
 
+  // One throwaway render of step 0 (call before the first BeginStep).
+  void WarmUp() {
+    step_ = 0;
+    Load();
+    shadow_.Observe(render_);
+  }
   void BeginStep(std::int64_t step) {
     step_ = step;
     have_full_ = false;
@@ -226,6 +232,10 @@ RealtimeResult RunRealtimeEpisode(EpisodeRunner& runner, const EpisodeSpec& spec
 
   std::thread inference([&] {
     try {
+      // The render copy's first draw in this thread uploads the scene to its GL context
+      // (~100 ms with llvmpipe); done while the robot waits at step 0, so the first request
+      // costs what later ones do and lands within its planned Delta.
+      obs.WarmUp();
       for (std::int64_t k = 0;; ++k) {
         {
           // bound the run-ahead so released actions stay a short list

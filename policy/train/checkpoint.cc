@@ -1,7 +1,9 @@
 #include "policy/train/checkpoint.h"
 
+#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <atomic>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
@@ -44,11 +46,14 @@ std::string ReadText(const std::string& path) {
 }
 
 // Parses a model config YAML string through the regular loader (via a temporary file), so the
-// checkpoint's config gets exactly the same validation as configs/model/*.yaml.
+// checkpoint's config gets exactly the same validation as configs/model/*.yaml. The file name
+// is unique per process and call: sweep shards load the same checkpoint at the same moment,
+// and a name from the content alone made them rename each other's file away (device sweep).
 pi05::Pi05Config ParseModelYaml(const std::string& yaml, const std::string& where) {
+  static std::atomic<unsigned> calls{0};
   const std::string tmp =
-      (fs::temp_directory_path() /
-       ("foresight_cfg_" + std::to_string(std::hash<std::string>{}(where + yaml)) + ".yaml"))
+      (fs::temp_directory_path() / StrCat("foresight_cfg_", std::hash<std::string>{}(where + yaml),
+                                          "_", ::getpid(), "_", calls.fetch_add(1), ".yaml"))
           .string();
   WriteText(tmp, yaml);
   try {

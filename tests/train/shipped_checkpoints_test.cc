@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "core/paths.h"
 #include "policy/train/checkpoint.h"
@@ -44,6 +46,26 @@ TEST(ShippedCheckpoints, BaseLoadsAndInfers) {
   const ActionChunk a = policy->Denoise(*prefix, req);
   ExpectSaneChunk(a, caps.chunk_len, "base");
   EXPECT_EQ(a, policy->Denoise(*prefix, req)) << "same seed, same prefix: same actions";
+}
+
+// Sweep shards read one checkpoint at the same moment. Its model config goes through a
+// temporary file, once named by content alone: concurrent readers renamed each other's file
+// away ("cannot rename", "cannot read YAML" on the device's 12-shard sweep).
+TEST(ShippedCheckpoints, ConcurrentReadersOfOneCheckpoint) {
+  constexpr int kThreads = 8;
+  std::vector<std::string> errors(kThreads);
+  std::vector<std::thread> threads;
+  for (int i = 0; i < kThreads; ++i) {
+    threads.emplace_back([i, &errors] {
+      try {
+        for (int k = 0; k < 5; ++k) ReadCheckpointInfo(RepoPath("checkpoints/base_small"));
+      } catch (const std::exception& e) {
+        errors[i] = e.what();
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (const std::string& e : errors) EXPECT_EQ(e, "");
 }
 
 TEST(ShippedCheckpoints, VlashTakesAState) {
