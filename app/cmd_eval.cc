@@ -34,6 +34,14 @@ void RunEval(const EvalArgs& a) {
   if (a.batch > 0) sets.push_back(StrCat("batch=", a.batch));
   const SweepConfig config = LoadSweepConfig(path, sets);
   if (a.realtime) {
+    // One episode at a time: a second episode (or a batch member) beside it would change the
+    // latency it measures.
+    if (config.batch != 1) {
+      std::fprintf(stderr,
+                   "foresight eval --realtime: batch %d does not apply (one episode at a time in "
+                   "wall-clock time; --jobs neither)\n",
+                   config.batch);
+    }
     RealtimeCompareOptions o;
     o.out_dir = a.out;
     o.realtime.control_hz = a.realtime_hz > 0 ? a.realtime_hz : config.control_hz;
