@@ -97,7 +97,10 @@ void ValidatePi05Config(const Pi05Config& cfg, const std::string& where) {
 }
 
 Pi05Config LoadPi05Config(const std::string& path) {
-  YAML::Node node = LoadYamlFile(path);
+  return ParsePi05Config(LoadYamlFile(path), path);
+}
+
+Pi05Config ParsePi05Config(const YAML::Node& node, const std::string& path) {
   FS_CHECK(node.IsMap(), path, ": a model config must be a YAML mapping (name, vision, vlm, ...)");
   YamlFields root(node, path);
   root.RejectUnknown({"name", "vision", "vlm", "expert", "model", "correction"});

@@ -7,6 +7,8 @@
 #ifndef FORESIGHT_POLICY_PI05_CONFIG_H_
 #define FORESIGHT_POLICY_PI05_CONFIG_H_
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <string>
 
@@ -21,7 +23,9 @@ struct SiglipConfig {
   int mlp_dim = 4304;
   int num_heads = 16;
   double layer_norm_eps = 1e-6;
-  int num_patches() const { return (image_size_px / patch_size_px) * (image_size_px / patch_size_px); }
+  int num_patches() const {
+    return (image_size_px / patch_size_px) * (image_size_px / patch_size_px);
+  }
 };
 
 // One Gemma stack (the VLM or the action expert).
@@ -40,7 +44,7 @@ struct GemmaConfig {
 // vlm_hidden_dim and token_dim are not read from YAML: they always equal the VLM and expert widths.
 struct CorrectionConfig {
   bool enabled = true;
-  int num_tokens = 4;             // T': learned queries / predicted future tokens
+  int num_tokens = 4;  // T': learned queries / predicted future tokens
   int num_reducer_heads = 8;
   int num_future_heads = 8;
   int action_embed_dim = 128;
@@ -48,11 +52,11 @@ struct CorrectionConfig {
   int action_encoder_heads = 4;
   int proprio_embed_dim = 128;
   int time_embed_dim = 128;
-  int time_fourier_dim = 16;      // 8 sin + 8 cos
+  int time_fourier_dim = 16;  // 8 sin + 8 cos
   int ffn_multiplier = 4;
-  int max_prefix_len = 10;        // longest committed-action prefix (chunk length)
+  int max_prefix_len = 10;  // longest committed-action prefix (chunk length)
   double layer_norm_eps = 1e-6;
-  double logvar_clip = 20.0;      // log sigma^2 clipped to [-clip, clip]
+  double logvar_clip = 20.0;  // log sigma^2 clipped to [-clip, clip]
 };
 
 // How the correction module's predicted tokens enter the suffix (reference section 1.3).
@@ -71,23 +75,26 @@ struct Pi05Config {
   GemmaConfig vlm;
   GemmaConfig expert{1024, 18, 4096, 8, 1, 256, 1e-6, 10000.0};
   int vocab_size = 257152;
-  int num_cameras = 3;          // image slots in the prefix (masked slots keep their place)
-  int max_token_len = 200;      // padded prompt length
-  int action_dim = 32;          // internal (padded) action width; env actions use the first 7
-  int proprio_dim = 32;         // padded proprio width for state inputs
-  int chunk_len = 10;           // H
+  int num_cameras = 3;      // image slots in the prefix (masked slots keep their place)
+  int max_token_len = 200;  // padded prompt length
+  int action_dim = 32;      // internal (padded) action width; env actions use the first 7
+  int proprio_dim = 32;     // padded proprio width for state inputs
+  int chunk_len = 10;       // H
   int num_denoise_steps = 10;
   double time_min_period = 4e-3;  // sin/cos time-embedding periods, in units of t
   double time_max_period = 4.0;
-  bool state_conditioning = false;      // VLASH: state MLP added to the time condition
+  bool state_conditioning = false;  // VLASH: state MLP added to the time condition
   FutureMaskMode future_mask = FutureMaskMode::kConsistent;
   CorrectionConfig correction;
-  double init_std = 0.02;       // N(0, std^2) init of Linear/Embedding weights
+  double init_std = 0.02;  // N(0, std^2) init of Linear/Embedding weights
 };
 
 // Reads a model config YAML file; unknown fields and bad values throw foresight::Error naming
 // file:line:field. Sections: name, vision, vlm, expert, action, correction (all optional).
 Pi05Config LoadPi05Config(const std::string& path);
+
+// The same from a parsed YAML document; errors name `where` as they would the file.
+Pi05Config ParsePi05Config(const YAML::Node& node, const std::string& where);
 
 // Checks internal consistency (head counts divide widths, equal depths, ...); throws Error.
 void ValidatePi05Config(const Pi05Config& cfg, const std::string& where);

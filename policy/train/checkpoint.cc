@@ -1,9 +1,7 @@
 #include "policy/train/checkpoint.h"
 
-#include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
-#include <atomic>
 #include <cctype>
 #include <cstdint>
 #include <cstdio>
@@ -45,23 +43,18 @@ std::string ReadText(const std::string& path) {
   return ss.str();
 }
 
-// Parses a model config YAML string through the regular loader (via a temporary file), so the
-// checkpoint's config gets exactly the same validation as configs/model/*.yaml. The file name
-// is unique per process and call: sweep shards load the same checkpoint at the same moment,
-// and a name from the content alone made them rename each other's file away (device sweep).
+// Parses a model config YAML string with the loader of configs/model/*.yaml, so the
+// checkpoint's config gets exactly the same validation.
 pi05::Pi05Config ParseModelYaml(const std::string& yaml, const std::string& where) {
-  static std::atomic<unsigned> calls{0};
-  const std::string tmp =
-      (fs::temp_directory_path() / StrCat("foresight_cfg_", std::hash<std::string>{}(where + yaml),
-                                          "_", ::getpid(), "_", calls.fetch_add(1), ".yaml"))
-          .string();
-  WriteText(tmp, yaml);
+  YAML::Node node;
   try {
-    pi05::Pi05Config c = pi05::LoadPi05Config(tmp);
-    fs::remove(tmp);
-    return c;
+    node = YAML::Load(yaml);
+  } catch (const YAML::Exception& e) {
+    throw Error(StrCat(where, ": bad foresight.model_config: cannot read YAML: ", e.what()));
+  }
+  try {
+    return pi05::ParsePi05Config(node, "foresight.model_config");
   } catch (const std::exception& e) {
-    fs::remove(tmp);
     throw Error(StrCat(where, ": bad foresight.model_config: ", e.what()));
   }
 }

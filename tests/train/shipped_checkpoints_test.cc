@@ -48,8 +48,8 @@ TEST(ShippedCheckpoints, BaseLoadsAndInfers) {
   EXPECT_EQ(a, policy->Denoise(*prefix, req)) << "same seed, same prefix: same actions";
 }
 
-// Sweep shards read one checkpoint at the same moment. Its model config goes through a
-// temporary file, once named by content alone: concurrent readers renamed each other's file
+// Sweep shards read one checkpoint at the same moment. Its model config once went through a
+// temporary file named by content alone, and concurrent readers renamed each other's file
 // away ("cannot rename", "cannot read YAML" on the device's 12-shard sweep).
 TEST(ShippedCheckpoints, ConcurrentReadersOfOneCheckpoint) {
   constexpr int kThreads = 8;
