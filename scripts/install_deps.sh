@@ -4,7 +4,7 @@
 set -euo pipefail
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git ca-certificates
-  libmujoco-dev libqhull-dev libosmesa6-dev
+  libmujoco-dev libqhull-dev libosmesa6-dev libegl1 libegl-mesa0
   libtorch-dev libopenblas0-pthread
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libstb-dev
   libhdf5-dev libsentencepiece-dev

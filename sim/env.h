@@ -28,9 +28,9 @@
 namespace foresight::sim {
 
 struct EnvOptions {
-  int image_width = 224;   // px, both cameras
-  int image_height = 224;  // px
-  RenderBackendKind backend = RenderBackendKind::kOsMesa;
+  int image_width = 224;                               // px, both cameras
+  int image_height = 224;                              // px
+  RenderBackendKind backend = DefaultRenderBackend();  // FORESIGHT_GL, default osmesa
   OscConfig osc;
   int substeps = 25;  // physics steps per control step (20 Hz at 0.002 s)
 };

@@ -2,10 +2,11 @@
 //
 // A backend owns one GL context (and, if it needs one, its default framebuffer) usable by one
 // thread at a time. MuJoCo's mjr_* calls then do the drawing and mjr_readPixels reads the
-// pixels back, identically for every backend. Only OSMesa (CPU, llvmpipe) is implemented; an EGL
-// backend for GPU machines would be one more class and one more RenderBackendKind, with no
-// change to Renderer or its callers. (Never link libEGL into an OSMesa process:
-// build-notes.md section 3.)
+// pixels back, identically for every backend. Two backends:
+//   osmesa  Mesa's OSMesa (llvmpipe on the CPU): the default, and what CI runs;
+//   egl     EGL on an EGL device (EGL_EXT_platform_device) without a window system: an NVIDIA
+//           GPU through its driver, or Mesa's llvmpipe where no GPU is (libegl-mesa0).
+// One process renders with one of them (sim/gl_library.h says why); FORESIGHT_GL picks it.
 #ifndef FORESIGHT_SIM_RENDER_BACKEND_H_
 #define FORESIGHT_SIM_RENDER_BACKEND_H_
 
@@ -14,7 +15,16 @@
 
 namespace foresight::sim {
 
-enum class RenderBackendKind { kOsMesa };
+enum class RenderBackendKind { kOsMesa, kEgl };
+
+std::string RenderBackendName(RenderBackendKind kind);  // "osmesa" or "egl"
+
+// "osmesa" or "egl"; throws foresight::Error naming `where` and the value otherwise.
+RenderBackendKind ParseRenderBackend(const std::string& name, const std::string& where);
+
+// The environment variable FORESIGHT_GL (osmesa | egl), default osmesa. FORESIGHT_EGL_DEVICE
+// (default 0) picks the EGL device when there are several.
+RenderBackendKind DefaultRenderBackend();
 
 class RenderBackend {
  public:
@@ -29,6 +39,10 @@ class RenderBackend {
 // Creates a context whose default framebuffer is at least width x height pixels, and makes it
 // current on the calling thread. Throws Error when the backend is unavailable.
 std::unique_ptr<RenderBackend> CreateRenderBackend(RenderBackendKind kind, int width, int height);
+
+// Per-backend factories (render_backend_osmesa.cc, render_backend_egl.cc).
+std::unique_ptr<RenderBackend> CreateOsMesaBackend(int width, int height);
+std::unique_ptr<RenderBackend> CreateEglBackend(int width, int height);
 
 }  // namespace foresight::sim
 

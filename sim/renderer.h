@@ -26,9 +26,9 @@
 namespace foresight::sim {
 
 struct RenderOptions {
-  int width = 224;   // image width, px
-  int height = 224;  // image height, px
-  RenderBackendKind backend = RenderBackendKind::kOsMesa;
+  int width = 224;                                     // image width, px
+  int height = 224;                                    // image height, px
+  RenderBackendKind backend = DefaultRenderBackend();  // FORESIGHT_GL, default osmesa
   // Draw into MuJoCo's offscreen FBO (true) or the backend's default framebuffer (false).
   bool offscreen_fbo = true;
   // MSAA samples of the offscreen FBO. 0 (default): aliased but ~2x cheaper on llvmpipe.
