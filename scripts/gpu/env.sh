@@ -22,3 +22,11 @@ export GLIBC_TUNABLES=glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_thr
 FS_GL_ARGS=(-DOPENGL_opengl_LIBRARY="$FS_DEPS/usr/lib/x86_64-linux-gnu/libOSMesa.so.8"
             -DOPENGL_glx_LIBRARY="$FS_DEPS/usr/lib/x86_64-linux-gnu/libOSMesa.so.8"
             -DOPENGL_INCLUDE_DIR="$FS_DEPS/usr/include")
+# Without OSMesa carried (fetch_debs.sh with FS_GPU_GL=egl): render with the NVIDIA EGL driver
+# through the carried glvnd libEGL.so.1, and satisfy MuJoCo's CMake check with libOpenGL.
+if [ ! -e "$FS_DEPS/usr/lib/x86_64-linux-gnu/libOSMesa.so.8" ]; then
+  export FORESIGHT_GL=egl
+  FS_GL_ARGS=(-DOPENGL_opengl_LIBRARY="$FS_DEPS/usr/lib/x86_64-linux-gnu/libOpenGL.so.0"
+              -DOPENGL_glx_LIBRARY="$FS_DEPS/usr/lib/x86_64-linux-gnu/libOpenGL.so.0"
+              -DOPENGL_INCLUDE_DIR="$FS_DEPS/usr/include")
+fi
