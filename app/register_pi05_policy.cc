@@ -31,8 +31,9 @@ std::unique_ptr<Policy> MakePi05FromCheckpoint(const YamlFields& f) {
   const int threads = f.Get<int>("threads", 1);
   FS_CHECK(threads >= 1, f.Where("threads"), ": must be >= 1, got ", threads);
   engine::SetCpuThreads(threads);
-  const pi05::DeviceOptions dev = pi05::ParseDeviceOptions(
-      f.Get<std::string>("device", "cpu"), f.Get<std::string>("dtype", "fp32"), f.Where("device"));
+  const pi05::DeviceOptions dev = pi05::ParseDeviceOptions(f.Get<std::string>("device", "cpu"),
+                                                           f.Get<std::string>("dtype", "fp32"),
+                                                           f.Where("device"), f.Where("dtype"));
   try {
     return train::LoadTrainedPolicy(RepoPath(dir), dev);
   } catch (const Error& e) {

@@ -110,25 +110,41 @@ EpisodeRecord EpisodeRunner::Run(const EpisodeSpec& spec) {
   Policy& policy = routed ? *routed : target;
   std::unique_ptr<Scheduler> sched = MakeScheduler(spec, task.instruction, policy);
 
-  const bool render = render_images_;
-  LazyObservation obs([&episode, render] { return episode.Observe(render); },
-                      [&episode] { return episode.Observe(false).proprio; });
   episode.Reset();
-  std::int64_t t = 0;
   const std::int64_t cap = options_.max_policy_steps > 0 ? options_.max_policy_steps : -1;
-  while (!episode.done() && t != cap) {
-    obs.BeginStep();
-    episode.Step(sched->Step(t, obs));
-    ++t;
-  }
+  const DriveResult drive = DriveEpisode(episode, *sched, render_images_, cap);
   FillFromStats(sched->stats(), options_.control_hz, rec);
   rec.success = episode.success();
   rec.failure_reason = episode.done() ? FailureReason(episode) : "step_cap";
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++counters_.episodes;
-  counters_.steps += t;
-  counters_.renders += render ? obs.renders() : 0;
+  counters_.steps += drive.steps;
+  counters_.renders += drive.renders;
   return rec;
+}
+
+DriveResult DriveEpisode(sim::Episode& episode, Scheduler& sched, bool render,
+                         std::int64_t max_steps, const StepHook& after_step) {
+  LazyObservation obs([&episode, render] { return episode.Observe(render); },
+                      [&episode] { return episode.Observe(false).proprio; });
+  std::int64_t t = 0;
+  while (!episode.done() && t != max_steps) {
+    obs.BeginStep();
+    if (!after_step) {
+      episode.Step(sched.Step(t, obs));
+      ++t;
+      continue;
+    }
+    const size_t before = sched.stats().requests.size();
+    const auto t0 = std::chrono::steady_clock::now();
+    const Action a = sched.Step(t, obs);
+    const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    episode.Step(a);
+    const bool requested = sched.stats().requests.size() > before;
+    if (!after_step(t++, ms, requested)) break;
+  }
+  return {t, render ? obs.renders() : 0};
 }
 
 }  // namespace foresight

@@ -14,6 +14,7 @@
 #define FORESIGHT_BENCH_RUNNER_EPISODE_RUNNER_H_
 
 #include <cstdint>
+#include <functional>
 #include <list>
 #include <map>
 #include <memory>
@@ -109,6 +110,23 @@ class EpisodeRunner {
   std::list<CachedStart> cache_;  // most recently used first
   RunnerCounters counters_;
 };
+
+// Called after each step of DriveEpisode with the step index, how long Scheduler::Step took
+// (ms) and whether the step issued a request; returning false ends the loop.
+using StepHook = std::function<bool(std::int64_t step, double step_ms, bool requested)>;
+
+struct DriveResult {
+  std::int64_t steps = 0;    // policy steps taken
+  std::int64_t renders = 0;  // full observations rendered
+};
+
+// The closed loop on the virtual clock, from the episode's reset state: per step one
+// LazyObservation::BeginStep, one Scheduler::Step and one Episode::Step, until the episode is
+// done, `max_steps` steps were taken (< 0: no cap) or `after_step` returns false. The one loop
+// both EpisodeRunner::Run and the real-time calibration's dry run drive, so the calibration
+// times requests exactly as episodes make them. Steps are timed only when a hook is given.
+DriveResult DriveEpisode(sim::Episode& episode, Scheduler& sched, bool render,
+                         std::int64_t max_steps, const StepHook& after_step = {});
 
 // The YAML section for `spec`'s scheduler with theta applied (foresight_sched only).
 YAML::Node SchedulerConfigFor(const EpisodeSpec& spec);

@@ -11,7 +11,6 @@
 
 #include "core/error.h"
 #include "core/rng.h"
-#include "policy/schedulers/lazy_observation.h"
 #include "sim/tasks/task_registry.h"
 
 namespace foresight {
@@ -121,24 +120,18 @@ std::pair<double, double> DryRunRequestMs(EpisodeRunner& runner, sim::Episode& e
                                           const EpisodeSpec& spec, const sim::TaskSpec& task,
                                           Policy& policy, bool render, int requests) {
   std::unique_ptr<Scheduler> sched = runner.MakeScheduler(spec, task.instruction, policy);
-  LazyObservation obs([&episode, render] { return episode.Observe(render); },
-                      [&episode] { return episode.Observe(false).proprio; });
   episode.Reset();
   double full = 0, expert = 0;
   int seen = 0;
   constexpr std::int64_t kMaxSteps = 400;  // a scheduler that stops asking ends the dry run
-  for (std::int64_t k = 0; k < kMaxSteps && seen <= requests && !episode.done(); ++k) {
-    obs.BeginStep();
-    const size_t before = sched->stats().requests.size();
-    const auto t0 = Clock::now();
-    const Action a = sched->Step(k, obs);
-    const double ms = Ms(Clock::now() - t0);
-    if (sched->stats().requests.size() > before && seen++ > 0) {
-      double& m = sched->stats().requests.back().kind == RequestKind::kFull ? full : expert;
+  DriveEpisode(episode, *sched, render, kMaxSteps, [&](std::int64_t, double ms, bool requested) {
+    if (requested && seen++ > 0) {
+      const bool is_full = sched->stats().requests.back().kind == RequestKind::kFull;
+      double& m = is_full ? full : expert;
       m = std::max(m, ms);
     }
-    episode.Step(a);
-  }
+    return seen <= requests;
+  });
   episode.Reset();
   return {full, expert};
 }

@@ -69,7 +69,7 @@ PrefixCache CacheRow(const PrefixCache& c, int64_t b) {
 }  // namespace
 
 DeviceOptions ParseDeviceOptions(const std::string& device, const std::string& dtype,
-                                 const std::string& where) {
+                                 const std::string& where, const std::string& dtype_where) {
   DeviceOptions out;
   if (device == "cpu") {
     out.device = torch::kCPU;
@@ -94,8 +94,8 @@ DeviceOptions ParseDeviceOptions(const std::string& device, const std::string& d
   } else if (dtype == "bfloat16" || dtype == "bf16") {
     out.dtype = torch::kBFloat16;
   } else {
-    throw Error(
-        StrCat(where, ": bad dtype '", dtype, "' (expected float32|fp32 or bfloat16|bf16)"));
+    throw Error(StrCat(dtype_where.empty() ? where : dtype_where, ": bad dtype '", dtype,
+                       "' (expected float32|fp32 or bfloat16|bf16)"));
   }
   return out;
 }

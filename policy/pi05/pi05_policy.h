@@ -40,9 +40,11 @@ struct DeviceOptions {
 };
 
 // Parses "cpu" | "cuda" | "cuda:N" and "float32"/"fp32" | "bfloat16"/"bf16"; throws
-// foresight::Error naming `where` and the bad value, or when CUDA is asked for but unavailable.
+// foresight::Error naming the field and the bad value, or when CUDA is asked for but
+// unavailable. `where` names the device field; `dtype_where` the dtype field (default: `where`,
+// for callers such as a command line that have one context for both).
 DeviceOptions ParseDeviceOptions(const std::string& device, const std::string& dtype,
-                                 const std::string& where);
+                                 const std::string& where, const std::string& dtype_where = "");
 
 class Pi05PrefixState : public PrefixState {
  public:

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "core/error.h"
 #include "core/paths.h"
@@ -126,6 +127,19 @@ TEST(DeviceOptionsTest, ParsesAndRejects) {
   } else {
     EXPECT_TRUE(ParseDeviceOptions("cuda", "fp32", "test").device.is_cuda());
     EXPECT_THROW(ParseDeviceOptions("cuda:99", "fp32", "test"), Error);
+  }
+}
+
+// A bad dtype is reported under the dtype field, not the device field.
+TEST(DeviceOptionsTest, BadDtypeNamesTheDtypeField) {
+  try {
+    ParseDeviceOptions("cpu", "fp16", "cfg.yaml: policy.config.device",
+                       "cfg.yaml: policy.config.dtype");
+    FAIL() << "fp16 was accepted";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("policy.config.dtype: bad dtype 'fp16'"), std::string::npos) << m;
+    EXPECT_EQ(m.find("policy.config.device"), std::string::npos) << m;
   }
 }
 

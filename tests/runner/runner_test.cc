@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <vector>
+
 #include "bench/runner/device_profile.h"
 #include "bench/runner/policy_factory.h"
 #include "core/error.h"
@@ -95,6 +97,40 @@ TEST(EpisodeRunner, ForcedRenderingRendersOnlyOnVlmCalls) {
   const EpisodeRecord r = runner.Run(Spec("foresight", 3));
   EXPECT_EQ(runner.counters().renders, r.vlm_calls);
   EXPECT_LT(r.vlm_calls, 20);
+}
+
+// The hooked loop (the real-time calibration's dry run) takes the same steps as Run's: its
+// requests land where Run's record puts them, and the hook can end it early.
+TEST(DriveEpisode, HookSeesEveryStepAndRequestAndCanStop) {
+  EpisodeRunner runner(testing::ScriptedSpec(), ShortEpisodes(50));
+  const EpisodeSpec spec = Spec("rtc", 3);
+  const EpisodeRecord rec = runner.Run(spec);
+  const sim::TaskSpec& task = sim::FindTask(spec.task_id);
+  sim::Episode& episode = runner.StartFor(task, spec.init_index);
+  Policy& policy = runner.PolicyForEpisode(spec.method);
+  auto sched = runner.MakeScheduler(spec, task.instruction, policy);
+  episode.Reset();
+  std::vector<std::int64_t> request_steps;
+  std::int64_t seen = 0;
+  const DriveResult full =
+      DriveEpisode(episode, *sched, false, 50, [&](std::int64_t step, double ms, bool requested) {
+        EXPECT_EQ(step, seen++);
+        EXPECT_GE(ms, 0.0);
+        if (requested) request_steps.push_back(step);
+        return true;
+      });
+  EXPECT_EQ(full.steps, 50);
+  EXPECT_EQ(full.renders, 0);
+  EXPECT_EQ(seen, 50);
+  EXPECT_EQ(static_cast<int>(request_steps.size()), rec.expert_calls);
+  ASSERT_FALSE(request_steps.empty());
+  EXPECT_EQ(request_steps.front(), 0);
+
+  auto again = runner.MakeScheduler(spec, task.instruction, policy);
+  episode.Reset();
+  const DriveResult cut = DriveEpisode(episode, *again, false, 50,
+                                       [](std::int64_t step, double, bool) { return step < 6; });
+  EXPECT_EQ(cut.steps, 7);  // the hook ends the loop after the step it returned false for
 }
 
 TEST(EpisodeRunner, BadSpecsThrow) {
