@@ -54,7 +54,11 @@ train() {  # train RUN MINUTES CLI-WORDS...
   [ -f "$RUNS/$run/checkpoint/model.safetensors" ] && touch "$STATE/$run.done"
 }
 
-train bc_small "${FS_BC_MIN:-7}" bc --config configs/train/bc_small.yaml --set workers=7 &
+# FS_BC_INIT (a checkpoint directory in the carried tree, e.g. checkpoints/base_small) warm-starts
+# BC from an earlier session's export: device sessions are short, so training continues across
+# them (its normalisation statistics are kept, trainer.cc).
+train bc_small "${FS_BC_MIN:-7}" bc --config configs/train/bc_small.yaml --set workers=7 \
+  ${FS_BC_INIT:+--set "init_from=$FS_BC_INIT"} &
 train vlash_small "${FS_BC_MIN:-7}" vlash --config configs/train/vlash_small.yaml --set workers=7 &
 wait
 
