@@ -9,6 +9,7 @@
 //     device      cpu (default), cuda or cuda:N: on a GPU, run the sweep with `batch` > 1 so
 //                 that parallel environments share one forward
 //     dtype       fp32 (default) or bf16
+#include <filesystem>
 #include <string>
 
 #include "bench/runner/policy_factory.h"
@@ -41,9 +42,22 @@ std::unique_ptr<Policy> MakePi05FromCheckpoint(const YamlFields& f) {
   }
 }
 
+// The checkpoint's weight and statistics files. A delta checkpoint's metadata pins its base's
+// model.safetensors hash (checkpoint.h), so a retrained base changes this too, transitively.
+std::string Pi05Fingerprint(const YamlFields& f) {
+  const std::string dir = RepoPath(f.Get<std::string>("checkpoint"));
+  std::string out;
+  for (const char* name : {"model.safetensors", "correction.safetensors", "norm_stats.json"}) {
+    const std::string path = dir + "/" + name;
+    if (!std::filesystem::exists(path)) continue;
+    out += StrCat(out.empty() ? "" : " ", name, ":", train::FileFnv64(path));
+  }
+  return out;
+}
+
 const bool kRegistered = [] {
   RegisterPolicy({"pi05", "trained pi0.5 checkpoint (libtorch, CPU or CUDA)", /*needs_images=*/true,
-                  /*reusable=*/true, &MakePi05FromCheckpoint});
+                  /*reusable=*/true, &MakePi05FromCheckpoint, &Pi05Fingerprint});
   return true;
 }();
 

@@ -2,11 +2,14 @@
 
 #include <ftw.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <string>
 
 #include "core/error.h"
@@ -61,6 +64,23 @@ void RemoveTree(const std::string& path) {
     const int err = failed_errno != 0 ? failed_errno : errno;
     throw Error(
         StrCat(failed_path.empty() ? path : failed_path, ": cannot remove: ", std::strerror(err)));
+  }
+}
+
+void WriteFileAtomically(const std::string& path, const std::string& text) {
+  static std::atomic<unsigned> counter{0};
+  const std::string tmp = StrCat(path, ".tmp.", ::getpid(), ".", counter++);
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    FS_CHECK(f.good(), tmp, ": cannot write");
+    f << text;
+    f.flush();
+    FS_CHECK(f.good(), tmp, ": write failed");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw Error(StrCat(path, ": cannot replace: ", std::strerror(err)));
   }
 }
 

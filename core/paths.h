@@ -23,6 +23,12 @@ std::string GitRevision();
 // (the demo crash, one per task, found by session 6's probe).
 void RemoveTree(const std::string& path);
 
+// Writes `text` to a temporary file beside `path` (named by process id and a counter), then
+// renames it over `path`: a reader, e.g. another sweep shard starting in the same directory,
+// sees the old file or the whole new one, never a half-written one. Throws foresight::Error
+// naming the path on failure.
+void WriteFileAtomically(const std::string& path, const std::string& text);
+
 }  // namespace foresight
 
 #endif  // FORESIGHT_CORE_PATHS_H_

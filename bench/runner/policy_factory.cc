@@ -29,7 +29,7 @@ struct Registry {
   std::vector<PolicyEntry> entries = {
       {"scripted",
        "deterministic torch-free fake (policy/fake); actions ignore the images, for smoke runs",
-       /*needs_images=*/false, /*reusable=*/false, MakeScripted},
+       /*needs_images=*/false, /*reusable=*/false, MakeScripted, /*fingerprint=*/{}},
   };
 };
 
@@ -108,11 +108,23 @@ void RegisterPolicy(PolicyEntry entry) {
   r.entries.push_back(std::move(entry));
 }
 
-std::unique_ptr<Policy> CreatePolicy(const PolicySpec& spec) {
-  const PolicyEntry entry = FindPolicy(spec.name);
+namespace {
+YAML::Node ConfigOf(const PolicySpec& spec) {
   YAML::Node cfg = spec.config;
   if (!cfg.IsDefined() || cfg.IsNull()) cfg = YAML::Node(YAML::NodeType::Map);
-  std::unique_ptr<Policy> p = entry.create(YamlFields(cfg, spec.where, "policy.config"));
+  return cfg;
+}
+}  // namespace
+
+std::string PolicyFingerprint(const PolicySpec& spec) {
+  const PolicyEntry entry = FindPolicy(spec.name);
+  if (!entry.fingerprint) return "";
+  return entry.fingerprint(YamlFields(ConfigOf(spec), spec.where, "policy.config"));
+}
+
+std::unique_ptr<Policy> CreatePolicy(const PolicySpec& spec) {
+  const PolicyEntry entry = FindPolicy(spec.name);
+  std::unique_ptr<Policy> p = entry.create(YamlFields(ConfigOf(spec), spec.where, "policy.config"));
   FS_CHECK(p != nullptr, "policy '", spec.name, "' factory returned nothing");
   if (spec.emulate_vlm_ms > 0 || spec.emulate_expert_ms > 0 || spec.emulate_correction_ms > 0) {
     p = std::make_unique<DelayedPolicy>(

@@ -36,6 +36,10 @@ struct PolicyEntry {
   // Builds a policy from its config section (`config:` of the policy spec; an empty mapping
   // when absent). Throws foresight::Error naming the field on bad values.
   std::function<std::unique_ptr<Policy>(const YamlFields& config)> create;
+  // Optional: a content fingerprint of what the policy loads from disk (e.g. a checkpoint's
+  // weight files), so a sweep resumed after a checkpoint was retrained in place fails instead
+  // of mixing records of two models (sweep_run.h). Unset or "" = the config says it all.
+  std::function<std::string(const YamlFields& config)> fingerprint;
 };
 
 // A policy choice as written in a sweep config:
@@ -63,6 +67,9 @@ std::vector<std::string> PolicyNames();
 PolicyEntry FindPolicy(const std::string& name);
 // Adds an entry; throws if the name exists.
 void RegisterPolicy(PolicyEntry entry);
+
+// The entry's fingerprint of `spec`'s config ("" when the entry has none).
+std::string PolicyFingerprint(const PolicySpec& spec);
 
 // Builds the policy of `spec` (wrapped in a DelayedPolicy when it emulates latency).
 std::unique_ptr<Policy> CreatePolicy(const PolicySpec& spec);

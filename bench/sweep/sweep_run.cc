@@ -61,16 +61,60 @@ void WriteConfig(const SweepConfig& config, const std::string& dir) {
              "run this config");
     return;
   }
-  std::ofstream f(path, std::ios::binary);
-  FS_CHECK(f.good(), path, ": cannot write");
-  f << "# Resolved sweep config (every default explicit); rerun with\n"
-    << "#   foresight eval --config " << path << "\n"
-    << "# source config: " << config.file << "\n"
-    << "# git revision: " << GitRevision() << "\n"
-    << "# machine: " << MachineDescription() << "\n"
-    << "# started: " << UtcNow() << "\n"
-    << body;
-  FS_CHECK(f.good(), path, ": write failed");
+  // Atomically: shards starting in one directory at once each read the others' file.
+  WriteFileAtomically(
+      path, StrCat("# Resolved sweep config (every default explicit); rerun with\n",
+                   "#   foresight eval --config ", path, "\n", "# source config: ", config.file,
+                   "\n", "# git revision: ", GitRevision(), "\n",
+                   "# machine: ", MachineDescription(), "\n", "# started: ", UtcNow(), "\n", body));
+}
+
+// What each policy of the sweep loads, by role ("policy", "method_policies.<method>"), for
+// the roles whose factory fingerprints its files.
+std::map<std::string, std::string> PolicyFingerprints(const SweepConfig& config) {
+  std::map<std::string, std::string> out;
+  if (std::string f = PolicyFingerprint(config.policy); !f.empty()) out["policy"] = f;
+  for (const auto& [method, spec] : config.method_policies) {
+    if (std::string f = PolicyFingerprint(spec); !f.empty()) out["method_policies." + method] = f;
+  }
+  return out;
+}
+
+// config.resolved.yaml says which checkpoint paths a run uses; policy_fingerprints.yaml says
+// what was in them. Resuming after a checkpoint was retrained in place would otherwise append
+// records of another model to the run without a word.
+void CheckPolicyFingerprints(const SweepConfig& config, const std::string& dir) {
+  const std::map<std::string, std::string> now = PolicyFingerprints(config);
+  const std::string path = dir + "/policy_fingerprints.yaml";
+  if (fs::exists(path)) {
+    YAML::Node old;
+    try {
+      old = YAML::LoadFile(path);
+    } catch (const YAML::Exception& e) {
+      throw Error(StrCat(path, ": not valid YAML: ", e.what()));
+    }
+    FS_CHECK(old.IsMap() || old.IsNull(), path, ": must be a mapping of role to fingerprint");
+    std::map<std::string, std::string> before;
+    for (const auto& kv : old) before[kv.first.as<std::string>()] = kv.second.as<std::string>();
+    for (const auto& [role, f] : now) {
+      auto it = before.find(role);
+      FS_CHECK(it != before.end() && it->second == f, path, ": ", role,
+               "'s files changed since this run started (recorded '",
+               it == before.end() ? "<none>" : it->second, "', now '", f,
+               "'): its records would mix two models; use another --out directory (or delete "
+               "this one)");
+    }
+    for (const auto& [role, f] : before) {
+      FS_CHECK(now.count(role) == 1, path, ": ", role, " was recorded ('", f,
+               "') but the config now gives it no fingerprinted files");
+    }
+    return;
+  }
+  if (now.empty()) return;
+  std::string text =
+      "# FNV-1a 64 of the files each policy loads (checked when the run is resumed)\n";
+  for (const auto& [role, fp] : now) text += StrCat(role, ": \"", fp, "\"\n");
+  WriteFileAtomically(path, text);
 }
 
 }  // namespace
@@ -126,6 +170,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   const std::vector<SweepPoint> all = ExpandSweep(config);
   ValidateSweep(config, all);
   WriteConfig(config, sum.out_dir);
+  CheckPolicyFingerprints(config, sum.out_dir);
   // Units of work: single points, or with batch > 1 whole batch groups. A group with some
   // points recorded runs whole again (its members' results depend on running together) but
   // appends only the missing records.

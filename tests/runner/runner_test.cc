@@ -147,9 +147,14 @@ TEST(EpisodeRunner, BadSpecsThrow) {
 TEST(PolicyFactory, RegistryAndErrors) {
   EXPECT_EQ(PolicyNames().front(), "scripted");
   EXPECT_THROW(FindPolicy("nope"), Error);
-  PolicyEntry e{"test_dummy", "x", true, true, [](const YamlFields&) {
+  PolicyEntry e{"test_dummy",
+                "x",
+                true,
+                true,
+                [](const YamlFields&) {
                   return std::unique_ptr<Policy>(CreatePolicy(testing::ScriptedSpec()));
-                }};
+                },
+                /*fingerprint=*/{}};
   RegisterPolicy(e);
   EXPECT_THROW(RegisterPolicy(e), Error);
   EXPECT_TRUE(FindPolicy("test_dummy").needs_images);

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <memory>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -151,11 +152,70 @@ class BatchSensitivePolicy : public Policy {
 const bool kBatchSensitiveRegistered = [] {
   PolicyEntry scripted = FindPolicy("scripted");
   RegisterPolicy({"batch_sensitive", "test: scripted with batch-dependent confidences",
-                  scripted.needs_images, true, [scripted](const YamlFields& f) {
+                  scripted.needs_images, true,
+                  [scripted](const YamlFields& f) {
                     return std::make_unique<BatchSensitivePolicy>(scripted.create(f));
+                  },
+                  /*fingerprint=*/{}});
+  return true;
+}();
+
+// A scripted policy whose "weights" are the file its `weights` key names: its fingerprint is
+// that file's content, as pi05's is its checkpoint's files.
+const bool kFileWeightedRegistered = [] {
+  PolicyEntry scripted = FindPolicy("scripted");
+  RegisterPolicy({"file_weighted", "test: scripted with a fingerprinted weights file",
+                  scripted.needs_images, false,
+                  [scripted](const YamlFields& f) {
+                    YAML::Node rest(YAML::NodeType::Map);
+                    return scripted.create(YamlFields(rest, f.file()));
+                  },
+                  [](const YamlFields& f) {
+                    std::ifstream in(f.Get<std::string>("weights"));
+                    std::stringstream text;
+                    text << in.rdbuf();
+                    return "w:" + text.str();
                   }});
   return true;
 }();
+
+// Resuming after the policy's files changed in place is refused (the records would mix two
+// models); unchanged files resume as before.
+TEST(SweepResume, ChangedWeightsAreRefused) {
+  ASSERT_TRUE(kFileWeightedRegistered);
+  const std::string root = testing::TempDir("weights");
+  const std::string weights = testing::WriteFile(root + "/w.bin", "first");
+  const std::string cfg_text = StrCat(
+      "name: weights\nmax_policy_steps: 10\n"
+      "policy: {name: file_weighted, config: {weights: ",
+      weights,
+      "}}\n"
+      "suites: [libero_spatial]\ntasks: [0]\ninit_states: 1\nmethods: [sync, naive_async]\n"
+      "latency_steps: [2]\n");
+  const SweepConfig c = LoadSweepConfig(testing::WriteFile(root + "/c.yaml", cfg_text));
+  SweepOptions o = Opts(root + "/run", 1);
+  o.stop_after_episodes = 1;
+  RunSweep(c, o);
+  ASSERT_TRUE(std::filesystem::exists(root + "/run/policy_fingerprints.yaml"));
+
+  o.stop_after_episodes = -1;
+  testing::WriteFile(weights, "retrained");
+  try {
+    RunSweep(c, o);
+    FAIL() << "resumed with changed weights";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("policy_fingerprints.yaml: policy's files changed"), std::string::npos) << m;
+    EXPECT_NE(m.find("w:first"), std::string::npos) << m;
+    EXPECT_NE(m.find("w:retrained"), std::string::npos) << m;
+  }
+  EXPECT_EQ(ReadRunRecords(root + "/run").size(), 1u);  // nothing appended
+
+  testing::WriteFile(weights, "first");
+  const SweepSummary done = RunSweep(c, o);
+  EXPECT_TRUE(done.complete);
+  EXPECT_EQ(done.already_done, 1);
+}
 
 // Batched workers run fixed groups of points: the records depend on the batch size, but not
 // on the jobs or on an interruption; with a policy whose batched calls are its single calls,
