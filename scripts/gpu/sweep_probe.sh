@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # One device call: can the GPU machine render with EGL (scripts/gpu/egl_probe.py), and what
 # harness throughput does a sharded, batched CUDA sweep reach there (for planning the full sweep)?
-# Needs .gpu-debs carried and checkpoints/base_small in the tree (move vlash_small and
-# foresight_small aside: the tree must stay under 64 MiB). Env: PROBE_SWEEP_S (default 200),
-# PROBE_PROCS (12), PROBE_BATCH (8), PROBE_DTYPE (bf16). Writes $OUT/{egl.txt,sweep.md,sweep.tar}.
+# Needs .gpu-debs carried and checkpoints/base_small in the tree. With the OSMesa debs (41 MB)
+# move vlash_small and foresight_small aside (the tree must stay under 64 MiB); with the EGL-only
+# debs (`FS_GPU_GL=egl scripts/gpu/fetch_debs.sh`, 11 MB) all three fit, and every method of the
+# full sweep runs on its own checkpoint. Env: PROBE_SWEEP_S (default 200), PROBE_PROCS (12),
+# PROBE_BATCH (8), PROBE_DTYPE (bf16), PROBE_METHODS ("sync, naive_async, rtc"; VLASH and the
+# foresight methods need their checkpoints in the tree). Writes $OUT/{egl.txt,sweep.md,sweep.tar}.
 set -uo pipefail
 OUT="${OUT:-/tmp/out}"
 mkdir -p "$OUT"
@@ -26,11 +29,21 @@ policy: {name: pi05, config: {checkpoint: checkpoints/base_small, device: cuda, 
 suites: [libero_spatial, libero_object, libero_goal, libero_10]
 tasks: all
 init_states: 2
-methods: [sync, naive_async, rtc]
+methods: [${PROBE_METHODS:-sync, naive_async, rtc}]
 latency_steps: [1, 5, 9]
 sync_latency_steps: [0]
 batch: ${PROBE_BATCH:-8}
 YAML
+if [ -d checkpoints/vlash_small ] && [ -d checkpoints/foresight_small ]; then
+  mp="{name: pi05, config: {device: cuda, dtype: ${PROBE_DTYPE:-bf16}, checkpoint: checkpoints"
+  cat >>"$cfg" <<YAML
+method_policies:
+  vlash: $mp/vlash_small}}
+  foresight: $mp/foresight_small}}
+  foresight_sched: $mp/foresight_small}}
+YAML
+fi
+echo "render backend: ${FORESIGHT_GL:-osmesa}"
 t=$(date +%s)
 for i in $(seq 0 $((n - 1))); do
   timeout "${PROBE_SWEEP_S:-200}" build-gpu/app/foresight eval --config "$cfg" --jobs 1 \
