@@ -16,9 +16,12 @@
 #   demos.txt, base_sync.tar (the base model's sync eval run directory)
 # A file already returned by an earlier call is not sent again (recorded in $STATE/sent).
 # The machine is lost when idle for 30 s, so nothing here survives a gap between calls.
-# The carried tree must stay under 64 MiB: the tracked checkpoints/ (31 MB) plus .gpu-debs
-# (41 MB) do not fit, and no GPU script reads checkpoints/, so move it aside for device calls
-# (`mv checkpoints /tmp/ck_aside`, back with `git checkout checkpoints` or the mv the other way).
+# The carried tree must stay under 64 MiB: the tracked checkpoints/ (31 MB) plus the OSMesa
+# .gpu-debs (41 MB) do not fit, so with those move checkpoints/ aside for device calls (`mv
+# checkpoints /tmp/ck_aside`, back with `git checkout checkpoints`). The EGL-only debs
+# (`FS_GPU_GL=egl scripts/gpu/fetch_debs.sh`, 9 MB; rendering through NVIDIA's EGL, checked on
+# an H100 in results/perf/gpu_sweep_probe.md) fit beside all of checkpoints/, which FS_BC_INIT
+# can then warm-start from.
 set -uo pipefail
 T0=$(date +%s)
 CALL_S=${FS_CALL_S:-560}
