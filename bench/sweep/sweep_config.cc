@@ -145,10 +145,10 @@ SweepConfig LoadSweepConfig(const std::string& path, const std::vector<std::stri
 
 SweepConfig ParseSweepConfig(const YAML::Node& root, const std::string& file) {
   const YamlFields f(root, file);
-  f.RejectUnknown({"name", "seed", "control_hz", "max_policy_steps", "batch", "policy", "suites",
-                   "tasks", "init_states", "methods", "latency_steps", "expert_latency_steps",
-                   "device", "sync_latency_steps", "theta", "schedulers", "theta_ablation",
-                   "method_policies"});
+  f.RejectUnknown({"name", "seed", "control_hz", "max_policy_steps", "batch", "step_confidence",
+                   "policy", "suites", "tasks", "init_states", "methods", "latency_steps",
+                   "expert_latency_steps", "device", "sync_latency_steps", "theta", "schedulers",
+                   "theta_ablation", "method_policies"});
   SweepConfig c;
   c.file = file;
   c.name = f.Get<std::string>("name");
@@ -163,6 +163,11 @@ SweepConfig ParseSweepConfig(const YAML::Node& root, const std::string& file) {
            c.max_policy_steps);
   c.batch = f.Get<int>("batch", 1);
   FS_CHECK(c.batch >= 1 && c.batch <= 64, f.Where("batch"), ": must be in [1, 64], got ", c.batch);
+  c.step_confidence = f.Get<std::string>("step_confidence", "all");
+  FS_CHECK(c.step_confidence == "all" || c.step_confidence == "foresight_sched" ||
+               c.step_confidence == "none",
+           f.Where("step_confidence"), ": must be all, foresight_sched or none, got '",
+           c.step_confidence, "'");
   c.policy = ParsePolicySpec(f.Child("policy"));
   c.suites = Suites(f, "suites");
   c.tasks = IntList(f, "tasks", false, true);
@@ -257,6 +262,7 @@ std::string ResolvedSweepYaml(const SweepConfig& c) {
   n["max_policy_steps"] = c.max_policy_steps;
   // Only when set, so unbatched runs keep the resolved config they had before batching.
   if (c.batch != 1) n["batch"] = c.batch;
+  if (c.step_confidence != "all") n["step_confidence"] = c.step_confidence;
   n["policy"] = Canonical(PolicySpecToYaml(c.policy));
   for (const auto& [m, spec] : c.method_policies) {
     n["method_policies"][m] = Canonical(PolicySpecToYaml(spec));
@@ -408,6 +414,13 @@ std::vector<SweepPoint> ShardPoints(const std::vector<SweepPoint>& points, const
     out.push_back(points[i]);
   }
   return out;
+}
+
+void ApplyStepConfidencePolicy(const SweepConfig& config, EpisodeRecord& rec) {
+  const bool keep =
+      config.step_confidence == "all" ||
+      (config.step_confidence == "foresight_sched" && rec.method == "foresight_sched");
+  if (!keep) rec.step_confidence.clear();
 }
 
 std::vector<std::vector<SweepPoint>> BatchGroups(const std::vector<SweepPoint>& points, int batch,

@@ -7,6 +7,9 @@
 //   batch: 1                       # episodes a worker runs at once, policy calls batched
 //                                  # (bench/runner/policy_batcher.h); part of the result, as
 //                                  # a batched forward rounds differently: see BatchGroups
+//   step_confidence: all           # which records keep their per-step confidence series:
+//                                  # all | foresight_sched | none (the full sweep's 37,800
+//                                  # records are ~144 MB with it, ~3x less without)
 //   policy: {name: scripted, config: {}}          # bench/runner/policy_factory.h
 //   method_policies:               # optional: a method's own policy instead of `policy`
 //     vlash: {name: pi05, config: {checkpoint: checkpoints/vlash_small}}
@@ -65,6 +68,9 @@ struct SweepConfig {
   double control_hz = 20.0;
   int max_policy_steps = 0;  // 0 = the task's own step limit
   int batch = 1;             // episodes per worker at once (1 = unbatched)
+  // Records keeping step_confidence: "all", "foresight_sched" (the methods whose confidence
+  // drives scheduling; the report's confidence figure reads them) or "none".
+  std::string step_confidence = "all";
   PolicySpec policy;
   std::map<std::string, PolicySpec> method_policies;  // method -> its own policy
   std::vector<std::string> suites;
@@ -123,6 +129,9 @@ std::vector<SweepPoint> ShardPoints(const std::vector<SweepPoint>& points, const
 // same kinds of calls on the same policy, cut into groups of `batch`; shard s takes every N-th
 // group starting at i. A group is the unit that runs together, so its members' records depend
 // on the batch size but not on the shard count, the jobs or on resuming.
+// Drops `rec`'s per-step confidence series unless `config.step_confidence` keeps it.
+void ApplyStepConfidencePolicy(const SweepConfig& config, EpisodeRecord& rec);
+
 std::vector<std::vector<SweepPoint>> BatchGroups(const std::vector<SweepPoint>& points, int batch,
                                                  const Shard& s);
 

@@ -213,6 +213,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   // Runs one point and appends its record unless it was recorded before.
   auto run_point = [&](EpisodeRunner& runner, const SweepPoint& point) {
     EpisodeRecord rec = runner.Run(point.spec);
+    ApplyStepConfidencePolicy(config, rec);
     if (completed.count(PointKey(point)) > 0) return;
     {
       std::lock_guard<std::mutex> lock(write_mu);

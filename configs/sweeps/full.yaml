@@ -5,6 +5,8 @@
 name: full
 seed: 0
 control_hz: 20
+# 37,800 records: the per-step confidence series only where the report plots it (foresight_sched)
+step_confidence: foresight_sched
 policy: {name: pi05, config: {checkpoint: checkpoints/base_small}}
 method_policies:
   vlash: {name: pi05, config: {checkpoint: checkpoints/vlash_small}}

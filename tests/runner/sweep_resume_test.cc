@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -159,6 +160,48 @@ const bool kBatchSensitiveRegistered = [] {
                   /*fingerprint=*/{}});
   return true;
 }();
+
+// step_confidence: foresight_sched keeps the series only where the report's confidence
+// figure reads it; the rest of each record is unchanged; bad values name the field.
+TEST(SweepResume, StepConfidenceKeepsOnlyWhatIsAskedFor) {
+  const std::string root = testing::TempDir("stepconf");
+  const SweepConfig all = LoadSweepConfig(testing::WriteFile(root + "/a.yaml", kConfig));
+  const SweepConfig sched = LoadSweepConfig(testing::WriteFile(
+      root + "/s.yaml", std::string(kConfig) + "step_confidence: foresight_sched\n"));
+  EXPECT_EQ(ResolvedSweepYaml(all).find("step_confidence"), std::string::npos);
+  EXPECT_NE(ResolvedSweepYaml(sched).find("step_confidence: foresight_sched"), std::string::npos);
+  RunSweep(all, Opts(root + "/all", 2));
+  RunSweep(sched, Opts(root + "/sched", 2));
+  std::map<std::string, EpisodeRecord> full;
+  for (auto& r : ReadRunRecords(root + "/all")) full[EpisodeKey(r)] = r;
+  const std::vector<EpisodeRecord> kept = ReadRunRecords(root + "/sched");
+  ASSERT_EQ(kept.size(), full.size());
+  int with_series = 0;
+  for (EpisodeRecord r : kept) {
+    EpisodeRecord ref = full.at(EpisodeKey(r));
+    ASSERT_FALSE(ref.step_confidence.empty());
+    if (r.method == "foresight_sched") {
+      EXPECT_EQ(r.step_confidence, ref.step_confidence);
+      ++with_series;
+    } else {
+      EXPECT_TRUE(r.step_confidence.empty()) << r.method;
+    }
+    r.step_confidence.clear();
+    ref.step_confidence.clear();
+    nlohmann::json a = ToJson(r), b = ToJson(ref);
+    a.erase("wall_time_s");
+    b.erase("wall_time_s");
+    EXPECT_EQ(a, b);
+  }
+  EXPECT_GT(with_series, 0);
+  try {
+    LoadSweepConfig(
+        testing::WriteFile(root + "/bad.yaml", std::string(kConfig) + "step_confidence: some\n"));
+    FAIL() << "accepted step_confidence: some";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("step_confidence"), std::string::npos) << e.what();
+  }
+}
 
 // A scripted policy whose "weights" are the file its `weights` key names: its fingerprint is
 // that file's content, as pi05's is its checkpoint's files.
