@@ -444,7 +444,22 @@ std::vector<std::vector<SweepPoint>> BatchGroups(const std::vector<SweepPoint>& 
     }
     out.push_back(std::move(group));
   }
-  return out;
+  // Same groups, same shard: only the order they run in changes (records do not depend on it).
+  std::vector<std::vector<std::vector<SweepPoint>>> kinds;
+  std::map<decltype(key(nullptr)), size_t> kind_index;
+  for (auto& g : out) {
+    auto [it, fresh] = kind_index.emplace(key(&g.front()), kinds.size());
+    if (fresh) kinds.emplace_back();
+    kinds[it->second].push_back(std::move(g));
+  }
+  std::vector<std::vector<SweepPoint>> mixed;
+  mixed.reserve(out.size());
+  for (size_t round = 0; mixed.size() < out.size(); ++round) {
+    for (auto& k : kinds) {
+      if (round < k.size()) mixed.push_back(std::move(k[round]));
+    }
+  }
+  return mixed;
 }
 
 const PolicySpec& PolicyFor(const SweepConfig& config, const std::string& method) {

@@ -110,6 +110,9 @@ std::vector<SweepPoint> ExpandSweep(const SweepConfig& config);
 // The EpisodeKey a point's record will have.
 std::string PointKey(const SweepPoint& point);
 
+// Drops `rec`'s per-step confidence series unless `config.step_confidence` keeps it.
+void ApplyStepConfidencePolicy(const SweepConfig& config, EpisodeRecord& rec);
+
 // The policy spec `method` runs with (its method_policies entry, else `policy`).
 const PolicySpec& PolicyFor(const SweepConfig& config, const std::string& method);
 
@@ -128,10 +131,11 @@ std::vector<SweepPoint> ShardPoints(const std::vector<SweepPoint>& points, const
 // points ordered stably by (method, Delta, Delta_ae, theta), so a group's episodes make the
 // same kinds of calls on the same policy, cut into groups of `batch`; shard s takes every N-th
 // group starting at i. A group is the unit that runs together, so its members' records depend
-// on the batch size but not on the shard count, the jobs or on resuming.
-// Drops `rec`'s per-step confidence series unless `config.step_confidence` keeps it.
-void ApplyStepConfidencePolicy(const SweepConfig& config, EpisodeRecord& rec);
-
+// on the batch size but not on the shard count, the jobs or on resuming. The groups come
+// interleaved round-robin over their kinds (method, Delta, Delta_ae, theta), each kind's in
+// start order: a run cut short (a device call's time limit, a kill) then holds every method at
+// about the same fraction, and the progress bar's ETA sees the sweep's real mix, instead of
+// the first methods by name complete and the rest missing.
 std::vector<std::vector<SweepPoint>> BatchGroups(const std::vector<SweepPoint>& points, int batch,
                                                  const Shard& s);
 

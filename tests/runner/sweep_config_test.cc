@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <set>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "core/error.h"
 #include "core/paths.h"
@@ -76,6 +80,53 @@ TEST(SweepConfig, ShardsPartitionTheProductExactlyOnce) {
   EXPECT_THROW(ParseShard("1"), Error);
   EXPECT_THROW(ParseShard("a/2"), Error);
   EXPECT_THROW(ParseShard("-1/2"), Error);
+}
+
+// Batch groups: the same members as cutting the kind-sorted points into runs of `batch` (the
+// records depend on that), every point once over the shards, and within a shard the kinds
+// interleaved, so a run cut short has reached every method.
+TEST(SweepConfig, BatchGroupsKeepTheirMembersAndInterleaveKinds) {
+  const auto points =
+      ExpandSweep(LoadSweepConfig(RepoPath("configs/sweeps/default.yaml"), kScriptedPolicy));
+  auto kind = [](const SweepPoint& p) {
+    return StrCat(p.spec.method, "|", p.spec.latency.latency_steps, "|",
+                  p.spec.latency.expert_latency_steps, "|", p.spec.theta.value_or(0.0),
+                  p.spec.theta ? "t" : "");
+  };
+  std::vector<SweepPoint> sorted = points;
+  std::stable_sort(sorted.begin(), sorted.end(), [&](const SweepPoint& a, const SweepPoint& b) {
+    const EpisodeSpec &x = a.spec, &y = b.spec;
+    return std::make_tuple(x.method, x.latency.latency_steps, x.latency.expert_latency_steps,
+                           x.theta.has_value(), x.theta.value_or(0.0)) <
+           std::make_tuple(y.method, y.latency.latency_steps, y.latency.expert_latency_steps,
+                           y.theta.has_value(), y.theta.value_or(0.0));
+  });
+  const int batch = 4;
+  std::set<std::string> expected;  // each group as its members' keys
+  for (size_t i = 0; i < sorted.size(); i += batch) {
+    std::string g;
+    for (size_t j = i; j < std::min(sorted.size(), i + batch); ++j) g += PointKey(sorted[j]) + ";";
+    expected.insert(g);
+  }
+  for (int n : {1, 3}) {
+    std::set<std::string> got;
+    for (int i = 0; i < n; ++i) {
+      const auto groups = BatchGroups(points, batch, ParseShard(StrCat(i, "/", n)));
+      std::set<std::string> kinds_seen;
+      size_t first_repeat = groups.size();
+      for (size_t g = 0; g < groups.size(); ++g) {
+        std::string members;
+        for (const auto& p : groups[g]) members += PointKey(p) + ";";
+        EXPECT_TRUE(got.insert(members).second) << "group twice: " << members;
+        if (!kinds_seen.insert(kind(groups[g].front())).second && first_repeat == groups.size()) {
+          first_repeat = g;
+        }
+      }
+      // No kind runs a second group before every kind of this shard has run its first.
+      EXPECT_EQ(first_repeat, std::min(groups.size(), kinds_seen.size())) << n << " " << i;
+    }
+    EXPECT_EQ(got, expected) << n << " shards";
+  }
 }
 
 TEST(SweepConfig, OverridesAndResolvedRoundTrip) {
