@@ -130,11 +130,6 @@ DriveResult DriveEpisode(sim::Episode& episode, Scheduler& sched, bool render,
   std::int64_t t = 0;
   while (!episode.done() && t != max_steps) {
     obs.BeginStep();
-    if (!after_step) {
-      episode.Step(sched.Step(t, obs));
-      ++t;
-      continue;
-    }
     const size_t before = sched.stats().requests.size();
     const auto t0 = std::chrono::steady_clock::now();
     const Action a = sched.Step(t, obs);
@@ -142,7 +137,9 @@ DriveResult DriveEpisode(sim::Episode& episode, Scheduler& sched, bool render,
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     episode.Step(a);
     const bool requested = sched.stats().requests.size() > before;
-    if (!after_step(t++, ms, requested)) break;
+    const bool go_on = !after_step || after_step(t, ms, requested);
+    ++t;
+    if (!go_on) break;
   }
   return {t, render ? obs.renders() : 0};
 }

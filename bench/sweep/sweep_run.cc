@@ -71,11 +71,20 @@ void WriteConfig(const SweepConfig& config, const std::string& dir) {
 
 // What each policy of the sweep loads, by role ("policy", "method_policies.<method>"), for
 // the roles whose factory fingerprints its files.
+// Roles that share a policy (foresight and foresight_sched load one checkpoint) hash its files
+// once.
 std::map<std::string, std::string> PolicyFingerprints(const SweepConfig& config) {
+  std::map<std::string, std::string> by_spec;  // name + config dump -> fingerprint
+  auto fingerprint = [&by_spec](const PolicySpec& spec) {
+    std::string key = spec.name + "\n" + YAML::Dump(spec.config);
+    auto it = by_spec.find(key);
+    if (it == by_spec.end()) it = by_spec.emplace(key, PolicyFingerprint(spec)).first;
+    return it->second;
+  };
   std::map<std::string, std::string> out;
-  if (std::string f = PolicyFingerprint(config.policy); !f.empty()) out["policy"] = f;
+  if (std::string f = fingerprint(config.policy); !f.empty()) out["policy"] = f;
   for (const auto& [method, spec] : config.method_policies) {
-    if (std::string f = PolicyFingerprint(spec); !f.empty()) out["method_policies." + method] = f;
+    if (std::string f = fingerprint(spec); !f.empty()) out["method_policies." + method] = f;
   }
   return out;
 }
