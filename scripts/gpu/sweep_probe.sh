@@ -49,7 +49,21 @@ for i in $(seq 0 $((n - 1))); do
   timeout "${PROBE_SWEEP_S:-200}" build-gpu/app/foresight eval --config "$cfg" --jobs 1 \
     --shard "$i/$n" --no-report --out /tmp/sweep_probe >/tmp/sweep.$i.log 2>&1 &
 done
-wait
+# Where the time goes: GPU utilisation and CPU busy share every 10 s while the shards run.
+(
+  prev=($(head -1 /proc/stat))
+  while sleep 10; do
+    cur=($(head -1 /proc/stat))
+    busy=$(( (cur[1]+cur[2]+cur[3]+cur[6]+cur[7]) - (prev[1]+prev[2]+prev[3]+prev[6]+prev[7]) ))
+    idle=$(( (cur[4]+cur[5]) - (prev[4]+prev[5]) ))
+    echo "$(date -u +%T) cpu $(( 100 * busy / (busy + idle + 1) ))% gpu $(nvidia-smi \
+      --query-gpu=utilization.gpu,memory.used --format=csv,noheader)"
+    prev=("${cur[@]}")
+  done
+) >"$OUT/util.txt" 2>&1 &
+monitor=$!
+wait $(jobs -p | grep -v "^$monitor$")
+kill "$monitor" 2>/dev/null
 wall=$(( $(date +%s) - t ))
 build-gpu/app/foresight eval merge /tmp/sweep_probe >/tmp/merge.log 2>&1
 eps=$(cat /tmp/sweep_probe/episodes.jsonl 2>/dev/null | wc -l)
@@ -59,6 +73,7 @@ eps=$(cat /tmp/sweep_probe/episodes.jsonl 2>/dev/null | wc -l)
   echo "$n processes x batch ${PROBE_BATCH:-8}, dtype ${PROBE_DTYPE:-bf16}: $eps episodes in $wall s = $(( eps * 3600 / (wall > 0 ? wall : 1) )) episodes/h"
   grep -h "error\|Error" /tmp/sweep.*.log | head -5
   tail -c 400 /tmp/sweep.0.log | tr '\r' '\n' | tail -3
+  echo "utilisation (every 10 s):"; cat "$OUT/util.txt"
 } | tee "$OUT/sweep.md"
 tar -cf "$OUT/sweep.tar" -C /tmp sweep_probe sweep.0.log merge.log 2>/dev/null
 ls -la "$OUT"
