@@ -2,26 +2,26 @@ run: correction2_small
 mode: correction2
 model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
-init_from: build-gpu/train-runs/correction1_small/checkpoint
-export_base: build-gpu/train-runs/bc_small/checkpoint
+init_from: checkpoints/foresight_small
+export_base: checkpoints/base_small
 steps: 8000
 batch_size: 128
 seed: 42
-workers: 8
+workers: 1
 prefetch_batches: 32
 torch_threads: 0
-device: auto
-bf16_autocast: true
+device: cpu
+bf16_autocast: false
 log_every: 50
 checkpoint_every: 1000
 export_dtype: f16
 data:
   paths:
-    - /tmp/fsdata
+    - /tmp/dm
   max_tasks: 0
   max_episodes_per_task: 0
   held_out_episodes: 2
-  load_threads: 8
+  load_threads: 2
 augment:
   enabled: true
   max_shift_px: 8

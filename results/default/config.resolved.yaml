@@ -1,9 +1,9 @@
 # Resolved sweep config (every default explicit); rerun with
-#   foresight eval --config /work/main/results/default/config.resolved.yaml
+#   foresight eval --config /work/main/out/default/config.resolved.yaml
 # source config: /work/main/configs/sweeps/default.yaml
-# git revision: 9dfa6d1ebe12
+# git revision: 20dc23496dad-dirty
 # machine: vm, 2 cores, Linux 6.18.44-fc-v1607 x86_64
-# started: 2026-12-14T04:49:08Z
+# started: 2026-12-14T14:59:54Z
 name: default
 seed: 0
 control_hz: 20
