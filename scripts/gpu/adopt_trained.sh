@@ -7,27 +7,37 @@
 # A run missing from <dir> leaves its checkpoint as it is. Usage: adopt_trained.sh <dir>...
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-adopt() {  # adopt RUN NAME
-  local run="$1" name="$2" src="" d
-  for d in "${@:3}"; do [ -f "$d/train/$run.model.safetensors" ] && src="$d/train"; done
-  [ -n "$src" ] || { echo "adopt: $run not returned; checkpoints/$name unchanged"; return 0; }
-  local meta=""
-  for d in "${@:3}"; do [ -f "$d/train/$run.meta.tar" ] && meta="$d/train/$run.meta.tar"; done
+# The last of the given directories whose train/ holds FILE (files may come back over several
+# device calls, each in its own directory).
+returned() {  # returned FILE DIR...
+  local file="$1" found="" d
+  for d in "${@:2}"; do [ -f "$d/train/$file" ] && found="$d/train/$file"; done
+  echo "$found"
+}
+adopt() {  # adopt RUN NAME DIR...
+  local run="$1" name="$2" model meta correction tmp f
+  model=$(returned "$run.model.safetensors" "${@:3}")
+  [ -n "$model" ] || { echo "adopt: $run not returned; checkpoints/$name unchanged"; return 0; }
+  meta=$(returned "$run.meta.tar" "${@:3}")
   [ -n "$meta" ] || { echo "adopt: $run.meta.tar missing (configs, norm stats)"; exit 1; }
-  local tmp
-  tmp=$(mktemp -d)
-  tar -xf "$meta" -C "$tmp"
-  rm -rf "checkpoints/$name" && mkdir -p "checkpoints/$name"
-  cp "$src/$run.model.safetensors" "checkpoints/$name/model.safetensors"
-  [ -f "$src/$run.correction.safetensors" ] &&
-    cp "$src/$run.correction.safetensors" "checkpoints/$name/correction.safetensors"
+  correction=$(returned "$run.correction.safetensors" "${@:3}")
+  # Staged beside checkpoints/ and swapped in whole: a missing file leaves the old one intact.
+  tmp=$(mktemp -d checkpoints/.adopt.XXXXXX)
+  trap "rm -rf '$tmp'" EXIT
+  mkdir "$tmp/meta" "$tmp/ck"
+  tar -xf "$meta" -C "$tmp/meta"
+  cp "$model" "$tmp/ck/model.safetensors"
+  [ -z "$correction" ] || cp "$correction" "$tmp/ck/correction.safetensors"
   for f in model_config.yaml norm_stats.json train_config.yaml log.csv; do
-    cp "$tmp/$f" "checkpoints/$name/"
+    [ -f "$tmp/meta/$f" ] || { echo "adopt: $meta holds no $f; checkpoints/$name unchanged"; exit 1; }
+    cp "$tmp/meta/$f" "$tmp/ck/"
   done
-  [ -f "$tmp/base.txt" ] && echo "../base_small" >"checkpoints/$name/base.txt"
-  [ -f "$tmp/loss.png" ] && cp "$tmp/loss.png" "results/train/${name}_loss.png"
-  [ -f "$tmp/demo_files.txt" ] && cp "$tmp/demo_files.txt" "checkpoints/$name/demo_files.txt"
+  [ ! -f "$tmp/meta/base.txt" ] || echo "../base_small" >"$tmp/ck/base.txt"
+  [ ! -f "$tmp/meta/demo_files.txt" ] || cp "$tmp/meta/demo_files.txt" "$tmp/ck/"
+  rm -rf "checkpoints/$name" && mv "$tmp/ck" "checkpoints/$name"
+  [ ! -f "$tmp/meta/loss.png" ] || cp "$tmp/meta/loss.png" "results/train/${name}_loss.png"
   rm -rf "$tmp"
+  trap - EXIT
   echo "adopt: $run -> checkpoints/$name ($(du -sh "checkpoints/$name" | cut -f1))"
 }
 adopt bc_small base_small "$@"

@@ -45,9 +45,11 @@ YAML
 fi
 echo "render backend: ${FORESIGHT_GL:-osmesa}"
 t=$(date +%s)
+shards=()
 for i in $(seq 0 $((n - 1))); do
   timeout "${PROBE_SWEEP_S:-200}" build-gpu/app/foresight eval --config "$cfg" --jobs 1 \
     --shard "$i/$n" --no-report --out /tmp/sweep_probe >/tmp/sweep.$i.log 2>&1 &
+  shards+=($!)
 done
 # Where the time goes: GPU utilisation and CPU busy share every 10 s while the shards run.
 (
@@ -62,7 +64,7 @@ done
   done
 ) >"$OUT/util.txt" 2>&1 &
 monitor=$!
-wait $(jobs -p | grep -v "^$monitor$")
+wait "${shards[@]}"
 kill "$monitor" 2>/dev/null
 wall=$(( $(date +%s) - t ))
 build-gpu/app/foresight eval merge /tmp/sweep_probe >/tmp/merge.log 2>&1
