@@ -33,3 +33,4 @@ correction:
   confidence_loss: paper
   confidence_lambda: 0.1
   cache_hidden: true
+  residual_mean: true  # predict the change from reducer(H_t) (mean_head zeroed at the start)

@@ -75,8 +75,8 @@ ActionPrefixEncoderImpl::ActionPrefixEncoderImpl(const CorrectionConfig& cfg, in
   const int e = cfg.action_embed_dim;
   in_proj = register_module("in_proj", torch::nn::Linear(action_dim, e));
   in_norm = register_module("in_norm", MakeLn(e, cfg.layer_norm_eps));
-  block = register_module("block", PreLnBlock(e, cfg.action_encoder_heads, cfg.ffn_multiplier * e,
-                                               cfg.layer_norm_eps));
+  block = register_module(
+      "block", PreLnBlock(e, cfg.action_encoder_heads, cfg.ffn_multiplier * e, cfg.layer_norm_eps));
   out_proj = register_module("out_proj", torch::nn::Linear(2 * e, cfg.action_encoder_out_dim));
 }
 
@@ -109,7 +109,7 @@ torch::Tensor DeltaFeatures(const torch::Tensor& delta, int fourier_dim) {
 }
 
 FutureHeadImpl::FutureHeadImpl(const CorrectionConfig& cfg, int cond_dim, int token_dim)
-    : logvar_clip(cfg.logvar_clip) {
+    : logvar_clip(cfg.logvar_clip), residual_mean(cfg.residual_mean) {
   cond_proj = register_module("cond_proj", torch::nn::Linear(cond_dim, token_dim));
   film = register_module("film", torch::nn::Linear(cond_dim, 2 * token_dim));
   blocks = register_module("blocks", torch::nn::ModuleList());
@@ -129,7 +129,8 @@ std::pair<torch::Tensor, torch::Tensor> FutureHeadImpl::forward(const torch::Ten
   torch::Tensor x = gb[0] * (c_t + u) + gb[1];
   for (const auto& blk : *blocks) x = blk->as<PreLnBlockImpl>()->forward(x, torch::Tensor());
   torch::Tensor logvar = logvar_head->forward(x).clamp(-logvar_clip, logvar_clip);
-  return {mean_head->forward(x), logvar};
+  torch::Tensor mu = mean_head->forward(x);
+  return {residual_mean ? c_t + mu : mu, logvar};
 }
 
 FutureCorrectionImpl::FutureCorrectionImpl(const CorrectionConfig& c, int vlm_dim, int token_dim,
@@ -137,8 +138,8 @@ FutureCorrectionImpl::FutureCorrectionImpl(const CorrectionConfig& c, int vlm_di
     : cfg(c) {
   token_reducer = register_module("token_reducer", TokenReducer(c, vlm_dim, token_dim));
   action_encoder = register_module("action_encoder", ActionPrefixEncoder(c, action_dim));
-  proprio_encoder = register_module(
-      "proprio_encoder", Ffn(proprio_dim, c.proprio_embed_dim, c.proprio_embed_dim));
+  proprio_encoder = register_module("proprio_encoder",
+                                    Ffn(proprio_dim, c.proprio_embed_dim, c.proprio_embed_dim));
   time_encoder = register_module("time_encoder",
                                  Ffn(3 + c.time_fourier_dim, c.time_embed_dim, c.time_embed_dim));
   const int cond_dim = c.action_encoder_out_dim + c.proprio_embed_dim + c.time_embed_dim;
@@ -169,9 +170,7 @@ torch::Tensor FutureCorrectionImpl::Target(const torch::Tensor& future_hidden) {
   return token_reducer->forward(future_hidden).detach();
 }
 
-torch::Tensor Confidence(const torch::Tensor& logvar) {
-  return -logvar.flatten(1).mean(1);
-}
+torch::Tensor Confidence(const torch::Tensor& logvar) { return -logvar.flatten(1).mean(1); }
 
 torch::Tensor GaussianNll(const torch::Tensor& mu, const torch::Tensor& logvar,
                           const torch::Tensor& target) {

@@ -39,7 +39,9 @@ TORCH_MODULE(Mha);
 class FfnImpl : public torch::nn::Module {
  public:
   FfnImpl(int in, int hidden, int out);
-  torch::Tensor forward(const torch::Tensor& x) { return fc2->forward(torch::silu(fc1->forward(x))); }
+  torch::Tensor forward(const torch::Tensor& x) {
+    return fc2->forward(torch::silu(fc1->forward(x)));
+  }
   torch::nn::Linear fc1{nullptr}, fc2{nullptr};
 };
 TORCH_MODULE(Ffn);
@@ -94,6 +96,7 @@ class FutureHeadImpl : public torch::nn::Module {
   torch::nn::ModuleList blocks{nullptr};
   torch::nn::Linear mean_head{nullptr}, logvar_head{nullptr};
   double logvar_clip;
+  bool residual_mean;
 };
 TORCH_MODULE(FutureHead);
 

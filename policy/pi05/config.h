@@ -57,6 +57,10 @@ struct CorrectionConfig {
   int max_prefix_len = 10;  // longest committed-action prefix (chunk length)
   double layer_norm_eps = 1e-6;
   double logvar_clip = 20.0;  // log sigma^2 clipped to [-clip, clip]
+  // mu = reducer(H_t) + mean_head(x) instead of mean_head(x) (Jetson-PI, the default). With a
+  // zero mean_head it predicts "no change", so training starts from the trivial predictor and
+  // only has to learn the change; that matters at small delta, where the change is small.
+  bool residual_mean = false;
 };
 
 // How the correction module's predicted tokens enter the suffix (reference section 1.3).

@@ -111,7 +111,7 @@ void LoadModelWeights(const CheckpointInfo& info, const pi05::Pi05Config& expect
            kBaseFnvKey, " ", it->second, ", but ", base_model, " has ", fnv,
            " (the base was retrained or replaced)");
   CheckpointInfo base = ReadCheckpointInfo(base_dir);
-  CheckSameConfig(base, expected);
+  CheckSameConfig(base, expected, /*model_weights_only=*/true);
   LoadModelWeights(base, expected, model, depth + 1);
   weights::LoadOptions o;
   o.allow_missing = {"*"};
@@ -187,8 +187,15 @@ CheckpointInfo ReadCheckpointInfo(const std::string& dir_in) {
   return info;
 }
 
-void CheckSameConfig(const CheckpointInfo& info, const pi05::Pi05Config& expected) {
-  const auto diff = DiffConfigYaml(info.model_config_yaml, ModelConfigToYaml(expected));
+void CheckSameConfig(const CheckpointInfo& info, const pi05::Pi05Config& expected_in,
+                     bool model_weights_only) {
+  pi05::Pi05Config expected = expected_in;
+  if (model_weights_only)
+    expected.correction.residual_mean = info.model_config.correction.residual_mean;
+  // Both sides re-emitted from parsed configs, so a field added after a checkpoint was written
+  // compares as its default.
+  const auto diff =
+      DiffConfigYaml(ModelConfigToYaml(info.model_config), ModelConfigToYaml(expected));
   if (diff.empty()) return;
   std::string list;
   for (size_t i = 0; i < diff.size() && i < 12; ++i) list += "\n  " + diff[i];

@@ -55,8 +55,12 @@ std::string FileFnv64(const std::string& path);
 CheckpointInfo ReadCheckpointInfo(const std::string& dir);
 
 // Throws foresight::Error listing the differing fields when the checkpoint was made with a
-// model config other than `expected`.
-void CheckSameConfig(const CheckpointInfo& info, const pi05::Pi05Config& expected);
+// model config other than `expected`. Fields a checkpoint leaves out take their defaults.
+// model_weights_only: compare only what shapes model.safetensors, leaving out the options of
+// the correction head (correction.residual_mean), which live in correction.safetensors; a
+// delta's base is checked so.
+void CheckSameConfig(const CheckpointInfo& info, const pi05::Pi05Config& expected,
+                     bool model_weights_only = false);
 
 // Loads the weights into `model` (and `correction` when given and present); checks the config.
 void LoadCheckpointWeights(const CheckpointInfo& info, const pi05::Pi05Config& expected,

@@ -88,6 +88,7 @@ std::string ModelConfigToYaml(const pi05::Pi05Config& c) {
   e << YAML::Key << "max_prefix_len" << YAML::Value << k.max_prefix_len;
   e << YAML::Key << "layer_norm_eps" << YAML::Value << k.layer_norm_eps;
   e << YAML::Key << "logvar_clip" << YAML::Value << k.logvar_clip;
+  e << YAML::Key << "residual_mean" << YAML::Value << k.residual_mean;
   e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";

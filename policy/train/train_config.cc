@@ -165,13 +165,16 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
   }
   if (f.Has("correction")) {
     YamlFields k = f.Child("correction");
-    k.RejectUnknown(
-        {"delta_max", "train_vlm", "confidence_loss", "confidence_lambda", "cache_hidden"});
+    k.RejectUnknown({"delta_max", "train_vlm", "confidence_loss", "confidence_lambda",
+                     "cache_hidden", "residual_mean"});
     c.delta_max = k.Get<int>("delta_max", c.delta_max);
     c.train_vlm = k.Get<bool>("train_vlm", c.train_vlm);
     c.confidence_loss = k.Get<std::string>("confidence_loss", c.confidence_loss);
     c.confidence_lambda = k.Get<double>("confidence_lambda", c.confidence_lambda);
     c.cache_hidden = k.Get<bool>("cache_hidden", c.cache_hidden);
+    c.residual_mean = k.Get<bool>("residual_mean", c.residual_mean);
+    FS_CHECK(!c.residual_mean || c.mode == TrainMode::kCorrectionStage2, k.Where("residual_mean"),
+             ": applies to mode correction2 only (stage 2 trains the head)");
     FS_CHECK(c.delta_max >= 1, k.Where("delta_max"), " must be >= 1");
     FS_CHECK(c.confidence_loss == "paper" || c.confidence_loss == "nll", k.Where("confidence_loss"),
              ": expected paper or nll, got '", c.confidence_loss, "'");
@@ -236,6 +239,7 @@ std::string TrainConfigToYaml(const TrainConfig& c) {
   e << YAML::Key << "confidence_loss" << YAML::Value << c.confidence_loss;
   e << YAML::Key << "confidence_lambda" << YAML::Value << c.confidence_lambda;
   e << YAML::Key << "cache_hidden" << YAML::Value << c.cache_hidden;
+  e << YAML::Key << "residual_mean" << YAML::Value << c.residual_mean;
   e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";

@@ -88,6 +88,10 @@ struct TrainConfig {
   std::string confidence_loss = "paper";  // "paper": L_pred + lambda |c + L_pred|; "nll"
   double confidence_lambda = 0.1;
   bool cache_hidden = true;  // stage 2: cache reducer(H) per frame (VLM + reducer frozen)
+  // Stage 2: train the head as residual (model correction.residual_mean, saved with the
+  // export). An init_from head that is not residual gets a zero mean_head, so training starts
+  // at the "no change" predictor. Default false: Jetson-PI's direct prediction.
+  bool residual_mean = false;
 };
 
 // Reads `path` with `overrides` ("a.b=value") applied; unknown fields and bad values throw

@@ -138,6 +138,7 @@ class Trainer {
 void Trainer::BuildModels() {
   mcfg_ = pi05::LoadPi05Config(RepoPath(cfg_.model_config));
   if (cfg_.mode == TrainMode::kVlash) mcfg_.state_conditioning = true;
+  if (cfg_.residual_mean) mcfg_.correction.residual_mean = true;
   tokenizer_ = text::LoadTokenizerConfig(RepoPath(cfg_.tokenizer_config));
   model_ = pi05::Pi05Model(mcfg_);
   model_->InitParameters({cfg_.seed, true});
@@ -150,7 +151,19 @@ void Trainer::BuildModels() {
   }
   if (!cfg_.init_from.empty()) {
     CheckpointInfo info = ReadCheckpointInfo(cfg_.init_from);
-    LoadCheckpointWeights(info, mcfg_, *model_, corr_ ? corr_.get() : nullptr);
+    // Stage 2 may turn a direct head residual (the weights have the same shapes).
+    const bool init_residual = info.model_config.correction.residual_mean;
+    FS_CHECK(!corr_ || !init_residual || mcfg_.correction.residual_mean, cfg_.init_from,
+             ": its correction head is residual (correction.residual_mean: true); continue it with "
+             "mode correction2 and correction.residual_mean: true");
+    pi05::Pi05Config load_cfg = mcfg_;
+    load_cfg.correction.residual_mean = init_residual;
+    LoadCheckpointWeights(info, load_cfg, *model_, corr_ ? corr_.get() : nullptr);
+    if (corr_ && mcfg_.correction.residual_mean && !init_residual) {
+      torch::NoGradGuard no_grad;
+      corr_->future_head->mean_head->weight.zero_();
+      corr_->future_head->mean_head->bias.zero_();
+    }
     stats_ = info.norm_stats;  // later stages keep the first stage's normalisation
     FS_CHECK(cfg_.mode != TrainMode::kCorrectionStage2 || info.has_correction, cfg_.init_from,
              ": stage 2 needs a stage-1 checkpoint (with correction.safetensors)");

@@ -158,6 +158,38 @@ TEST_F(TrainTest, CorrectionStagesTrainAndEvaluate) {
     EXPECT_GT(r.trivial_error, 0);
   }
   EXPECT_NE(CorrectionEvalMarkdown(rows, eo, "test").find("| all |"), std::string::npos);
+
+  // Stage 2 may turn the stage-1 head residual: it starts at "no change" (mean_head zeroed),
+  // below the untrained direct head on the same first batch. Exported against the stage-1
+  // checkpoint (whose head is direct), the delta still loads: a base is compared on model
+  // weights only.
+  TrainConfig r = Config({"mode=correction2", "steps=30", "init_from=" + s1_dir, "optim.lr=1e-2",
+                          "log_every=5", "correction.residual_mean=true", "export_base=" + s1_dir});
+  RunSummary rr = Train(r, *source_, Opts("s2r"));
+  EXPECT_TRUE(rr.finished);
+  EXPECT_LT(rr.first_loss, r2.first_loss);
+  const std::string r_dir = (dir_ / "s2r/checkpoint").string();
+  EXPECT_TRUE(ReadCheckpointInfo(r_dir).model_config.correction.residual_mean);
+  EXPECT_NE(LoadTrainedPolicy(r_dir), nullptr);
+  eo.checkpoint = r_dir;
+  EXPECT_EQ(EvalCorrection(r, *source_, eo).size(), 5u);
+  // Continuing a residual head as a direct one would misread mean_head: refused.
+  try {
+    Train(Config({"mode=correction2", "steps=2", "init_from=" + r_dir}), *source_, Opts("s2d"));
+    FAIL() << "a residual head was continued as a direct one";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("correction.residual_mean: true"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST_F(TrainTest, ResidualMeanIsAStage2Option) {
+  try {
+    Config({"correction.residual_mean=true"});
+    FAIL() << "residual_mean accepted for mode bc";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("correction2 only"), std::string::npos) << e.what();
+  }
 }
 
 // A delta checkpoint (only tensors that differ from its base) loads bit for bit like the
