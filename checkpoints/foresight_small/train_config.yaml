@@ -45,3 +45,4 @@ correction:
   confidence_loss: paper
   confidence_lambda: 0.10000000000000001
   cache_hidden: true
+  residual_mean: true
