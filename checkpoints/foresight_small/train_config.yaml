@@ -4,7 +4,7 @@ model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
 init_from: checkpoints/foresight_small
 export_base: checkpoints/base_small
-steps: 8000
+steps: 16000
 batch_size: 128
 seed: 42
 workers: 1
