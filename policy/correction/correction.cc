@@ -75,8 +75,8 @@ ActionPrefixEncoderImpl::ActionPrefixEncoderImpl(const CorrectionConfig& cfg, in
   const int e = cfg.action_embed_dim;
   in_proj = register_module("in_proj", torch::nn::Linear(action_dim, e));
   in_norm = register_module("in_norm", MakeLn(e, cfg.layer_norm_eps));
-  block = register_module(
-      "block", PreLnBlock(e, cfg.action_encoder_heads, cfg.ffn_multiplier * e, cfg.layer_norm_eps));
+  block = register_module("block", PreLnBlock(e, cfg.action_encoder_heads, cfg.ffn_multiplier * e,
+                                               cfg.layer_norm_eps));
   out_proj = register_module("out_proj", torch::nn::Linear(2 * e, cfg.action_encoder_out_dim));
 }
 
@@ -138,8 +138,8 @@ FutureCorrectionImpl::FutureCorrectionImpl(const CorrectionConfig& c, int vlm_di
     : cfg(c) {
   token_reducer = register_module("token_reducer", TokenReducer(c, vlm_dim, token_dim));
   action_encoder = register_module("action_encoder", ActionPrefixEncoder(c, action_dim));
-  proprio_encoder = register_module("proprio_encoder",
-                                    Ffn(proprio_dim, c.proprio_embed_dim, c.proprio_embed_dim));
+  proprio_encoder = register_module(
+      "proprio_encoder", Ffn(proprio_dim, c.proprio_embed_dim, c.proprio_embed_dim));
   time_encoder = register_module("time_encoder",
                                  Ffn(3 + c.time_fourier_dim, c.time_embed_dim, c.time_embed_dim));
   const int cond_dim = c.action_encoder_out_dim + c.proprio_embed_dim + c.time_embed_dim;
@@ -170,7 +170,9 @@ torch::Tensor FutureCorrectionImpl::Target(const torch::Tensor& future_hidden) {
   return token_reducer->forward(future_hidden).detach();
 }
 
-torch::Tensor Confidence(const torch::Tensor& logvar) { return -logvar.flatten(1).mean(1); }
+torch::Tensor Confidence(const torch::Tensor& logvar) {
+  return -logvar.flatten(1).mean(1);
+}
 
 torch::Tensor GaussianNll(const torch::Tensor& mu, const torch::Tensor& logvar,
                           const torch::Tensor& target) {

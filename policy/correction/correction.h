@@ -39,9 +39,7 @@ TORCH_MODULE(Mha);
 class FfnImpl : public torch::nn::Module {
  public:
   FfnImpl(int in, int hidden, int out);
-  torch::Tensor forward(const torch::Tensor& x) {
-    return fc2->forward(torch::silu(fc1->forward(x)));
-  }
+  torch::Tensor forward(const torch::Tensor& x) { return fc2->forward(torch::silu(fc1->forward(x))); }
   torch::nn::Linear fc1{nullptr}, fc2{nullptr};
 };
 TORCH_MODULE(Ffn);

@@ -178,7 +178,6 @@ CheckpointInfo ReadCheckpointInfo(const std::string& dir_in) {
   auto it = info.metadata.find("foresight.model_config");
   FS_CHECK(it != info.metadata.end(), model_path,
            ": no foresight.model_config in __metadata__ (not a foresight training checkpoint)");
-  info.model_config_yaml = it->second;
   info.model_config = ParseModelYaml(it->second, model_path);
   info.norm_stats = preprocess::LoadNormStats(info.dir + "/norm_stats.json");
   auto tk = info.metadata.find("foresight.tokenizer_config");

@@ -35,7 +35,6 @@ struct CheckpointInfo {
   std::string dir;
   std::map<std::string, std::string> metadata;  // model.safetensors' __metadata__
   pi05::Pi05Config model_config;                // parsed from foresight.model_config
-  std::string model_config_yaml;
   preprocess::NormStatsSet norm_stats;
   std::string tokenizer_config;  // path (repo-relative)
   bool has_correction = false;

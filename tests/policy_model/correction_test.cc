@@ -1,7 +1,6 @@
-#include "policy/correction/correction.h"
-
 #include <gtest/gtest.h>
 
+#include "policy/correction/correction.h"
 #include "tests/policy_model/test_util.h"
 
 namespace foresight::correction {
@@ -76,14 +75,13 @@ TEST(CorrectionTest, MaskedActionsAndPaddingLengthDoNotMatter) {
   EXPECT_LT(MaxAbsDiff(a.mu, b.mu), 1e-12);
   EXPECT_LT(MaxAbsDiff(a.logvar, b.logvar), 1e-12);
   // A shorter padded prefix (4 slots, enough for every sample) gives the same result.
-  FutureOutput c =
-      f.m->forward(f.hidden, f.proprio, f.actions.narrow(1, 0, 4), f.mask.narrow(1, 0, 4), f.delta);
+  FutureOutput c = f.m->forward(f.hidden, f.proprio, f.actions.narrow(1, 0, 4),
+                                f.mask.narrow(1, 0, 4), f.delta);
   EXPECT_LT(MaxAbsDiff(a.mu, c.mu), 1e-10);
   // A valid action, delta and proprio each matter.
   torch::Tensor act2 = f.actions.clone();
   act2[2][1] += 1.0;
-  EXPECT_GT(MaxAbsDiff(f.m->forward(f.hidden, f.proprio, act2, f.mask, f.delta).mu[2], a.mu[2]),
-            1e-6);
+  EXPECT_GT(MaxAbsDiff(f.m->forward(f.hidden, f.proprio, act2, f.mask, f.delta).mu[2], a.mu[2]), 1e-6);
   torch::Tensor d2 = f.delta + 1.0;
   EXPECT_GT(MaxAbsDiff(f.m->forward(f.hidden, f.proprio, f.actions, f.mask, d2).mu, a.mu), 1e-6);
   EXPECT_GT(MaxAbsDiff(f.m->forward(f.hidden, f.proprio * 2, f.actions, f.mask, f.delta).mu, a.mu),
@@ -96,7 +94,7 @@ TEST(CorrectionTest, DeltaFeatures) {
   EXPECT_DOUBLE_EQ(d[0][0].item<double>(), 2.0);
   EXPECT_DOUBLE_EQ(d[0][1].item<double>(), std::log1p(2.0));
   EXPECT_DOUBLE_EQ(d[0][2].item<double>(), 4.0);
-  EXPECT_DOUBLE_EQ(d[1][0].item<double>(), 0.0);   // clamped at 0
+  EXPECT_DOUBLE_EQ(d[1][0].item<double>(), 0.0);  // clamped at 0
   EXPECT_DOUBLE_EQ(d[1][11].item<double>(), 1.0);  // cos(0)
 }
 
@@ -106,7 +104,8 @@ TEST(CorrectionTest, LossesAndGradients) {
   EXPECT_FALSE(target.requires_grad());
   FutureOutput out = f.m->forward(f.hidden, f.proprio, f.actions, f.mask, f.delta);
   torch::Tensor nll = GaussianNll(out.mu, out.logvar, target);
-  torch::Tensor manual = (0.5 * ((target - out.mu).pow(2) / out.logvar.exp() + out.logvar)).mean();
+  torch::Tensor manual =
+      (0.5 * ((target - out.mu).pow(2) / out.logvar.exp() + out.logvar)).mean();
   EXPECT_NEAR(nll.item<double>(), manual.item<double>(), 1e-12);
   auto [total, pred] = PaperConfidenceLoss(out.mu, out.logvar, target, 0.1);
   const double lp = (out.mu - target).flatten(1).norm(2, 1).mean().item<double>();
