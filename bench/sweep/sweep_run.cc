@@ -1,5 +1,6 @@
 #include "bench/sweep/sweep_run.h"
 
+#include <dlfcn.h>
 #include <sys/utsname.h>
 #include <unistd.h>
 
@@ -133,8 +134,13 @@ std::string MachineDescription() {
   gethostname(host, sizeof(host) - 1);
   struct utsname u {};
   uname(&u);
+  // Which BLAS kernels ran changes the rounding of every CPU forward (OPENBLAS_CORETYPE,
+  // scripts/env.sh). Looked up at run time: only OpenBLAS exports the symbol.
+  using CoreNameFn = char* (*)();
+  const auto core_name = reinterpret_cast<CoreNameFn>(dlsym(RTLD_DEFAULT, "openblas_get_corename"));
+  const std::string blas = core_name ? StrCat(", OpenBLAS ", core_name()) : std::string();
   return StrCat(host, ", ", std::thread::hardware_concurrency(), " cores, ", u.sysname, " ",
-                u.release, " ", u.machine);
+                u.release, " ", u.machine, blas);
 }
 
 std::string ShardLogPath(const std::string& dir, const Shard& s) {

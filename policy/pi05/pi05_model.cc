@@ -192,18 +192,38 @@ torch::Tensor Pi05ModelImpl::SampleActions(const PrefixCache& prefix, const torc
   return EulerSample(fn, noise, steps, guidance);
 }
 
+namespace {
+
+torch::Tensor MaskedFlowLoss(const torch::Tensor& v, const torch::Tensor& target,
+                             const torch::Tensor& step_mask) {
+  torch::Tensor per_step = (v - target.to(v.scalar_type())).pow(2).mean(-1);  // [B, H]
+  if (!step_mask.defined()) return per_step.mean();
+  torch::Tensor m = step_mask.to(per_step.scalar_type());
+  return (per_step * m).sum() / m.sum().clamp_min(1.0);
+}
+
+}  // namespace
+
 torch::Tensor Pi05ModelImpl::FlowMatchingLoss(const PrefixInputs& in, const torch::Tensor& actions,
                                               const torch::Tensor& noise, const torch::Tensor& t,
                                               const SuffixConditioning& cond,
                                               const torch::Tensor& step_mask) {
   torch::Tensor tt = t.to(actions.scalar_type()).view({-1, 1, 1});
   torch::Tensor x_t = tt * noise + (1.0 - tt) * actions;
-  torch::Tensor target = noise - actions;
-  torch::Tensor v = JointVelocity(in, x_t, t, cond);
-  torch::Tensor per_step = (v - target.to(v.scalar_type())).pow(2).mean(-1);  // [B, H]
-  if (!step_mask.defined()) return per_step.mean();
-  torch::Tensor m = step_mask.to(per_step.scalar_type());
-  return (per_step * m).sum() / m.sum().clamp_min(1.0);
+  return MaskedFlowLoss(JointVelocity(in, x_t, t, cond), noise - actions, step_mask);
+}
+
+torch::Tensor Pi05ModelImpl::FlowMatchingLoss(const PrefixCache& prefix,
+                                              const torch::Tensor& actions,
+                                              const torch::Tensor& noise, const torch::Tensor& t,
+                                              const SuffixConditioning& cond,
+                                              const torch::Tensor& step_mask) {
+  FS_CHECK(cfg_.future_mask == FutureMaskMode::kConsistent || !cond.future.defined(),
+           "a cached prefix needs future_mask: consistent (jetson_pi lets the prefix attend to "
+           "the future tokens)");
+  torch::Tensor tt = t.to(actions.scalar_type()).view({-1, 1, 1});
+  torch::Tensor x_t = tt * noise + (1.0 - tt) * actions;
+  return MaskedFlowLoss(Velocity(prefix, x_t, t, cond), noise - actions, step_mask);
 }
 
 }  // namespace foresight::pi05

@@ -125,6 +125,13 @@ class Pi05ModelImpl : public torch::nn::Module {
                                  const torch::Tensor& noise, const torch::Tensor& t,
                                  const SuffixConditioning& cond,
                                  const torch::Tensor& step_mask = torch::Tensor());
+  // The same loss against an already encoded prefix (a frozen VLM: training the expert on
+  // cached prefixes). Equal to the joint forward's under FutureMaskMode::kConsistent, where the
+  // prefix never attends to the suffix.
+  torch::Tensor FlowMatchingLoss(const PrefixCache& prefix, const torch::Tensor& actions,
+                                 const torch::Tensor& noise, const torch::Tensor& t,
+                                 const SuffixConditioning& cond,
+                                 const torch::Tensor& step_mask = torch::Tensor());
 
   const Pi05Config& config() const { return cfg_; }
   GemmaModelImpl& vlm() { return *paligemma_with_expert->paligemma->model->language_model; }

@@ -83,6 +83,8 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
                    "log_every",
                    "checkpoint_every",
                    "export_dtype",
+                   "expert_only",
+                   "cache_prefix",
                    "data",
                    "augment",
                    "optim",
@@ -107,6 +109,8 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
   c.log_every = f.Get<int>("log_every", c.log_every);
   c.checkpoint_every = f.Get<int>("checkpoint_every", c.checkpoint_every);
   c.export_dtype = f.Get<std::string>("export_dtype", c.export_dtype);
+  c.expert_only = f.Get<bool>("expert_only", c.expert_only);
+  c.cache_prefix = f.Get<bool>("cache_prefix", c.cache_prefix);
   FS_CHECK(c.steps > 0, f.Where("steps"), " must be > 0, got ", c.steps);
   FS_CHECK(c.batch_size > 0, f.Where("batch_size"), " must be > 0, got ", c.batch_size);
   FS_CHECK(c.workers > 0, f.Where("workers"), " must be > 0, got ", c.workers);
@@ -166,9 +170,12 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
   if (f.Has("correction")) {
     YamlFields k = f.Child("correction");
     k.RejectUnknown({"delta_max", "train_vlm", "confidence_loss", "confidence_lambda",
-                     "cache_hidden", "residual_mean"});
+                     "cache_hidden", "residual_mean", "train_reducer"});
     c.delta_max = k.Get<int>("delta_max", c.delta_max);
     c.train_vlm = k.Get<bool>("train_vlm", c.train_vlm);
+    c.train_reducer = k.Get<bool>("train_reducer", c.train_reducer);
+    FS_CHECK(c.train_reducer || c.mode == TrainMode::kCorrectionStage1, k.Where("train_reducer"),
+             ": applies to mode correction1 only (stage 2 never trains the reducer)");
     c.confidence_loss = k.Get<std::string>("confidence_loss", c.confidence_loss);
     c.confidence_lambda = k.Get<double>("confidence_lambda", c.confidence_lambda);
     c.cache_hidden = k.Get<bool>("cache_hidden", c.cache_hidden);
@@ -181,6 +188,20 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
   }
   const bool correction =
       c.mode == TrainMode::kCorrectionStage1 || c.mode == TrainMode::kCorrectionStage2;
+  FS_CHECK(!c.expert_only || c.mode == TrainMode::kBc || c.mode == TrainMode::kVlash,
+           f.Where("expert_only"),
+           ": applies to modes bc and vlash (stage 1 trains the expert "
+           "and reducer by design, stage 2 the correction module)");
+  if (c.cache_prefix) {
+    const bool frozen = c.expert_only || (c.mode == TrainMode::kCorrectionStage1 && !c.train_vlm);
+    FS_CHECK(c.mode != TrainMode::kCorrectionStage2, f.Where("cache_prefix"),
+             ": stage 2 caches reducer(H) already (correction.cache_hidden)");
+    FS_CHECK(frozen, f.Where("cache_prefix"),
+             ": needs a frozen VLM (expert_only: true for bc / vlash; stage 1 with "
+             "correction.train_vlm: false)");
+    FS_CHECK(correction || !c.augment.enabled, f.Where("cache_prefix"),
+             ": the cached frames are not augmented; set augment.enabled: false");
+  }
   FS_CHECK(!correction || !c.init_from.empty(), path, ": mode ", TrainModeName(c.mode),
            " needs init_from (the previous stage's checkpoint directory)");
   return c;
@@ -206,6 +227,8 @@ std::string TrainConfigToYaml(const TrainConfig& c) {
   e << YAML::Key << "log_every" << YAML::Value << c.log_every;
   e << YAML::Key << "checkpoint_every" << YAML::Value << c.checkpoint_every;
   e << YAML::Key << "export_dtype" << YAML::Value << c.export_dtype;
+  e << YAML::Key << "expert_only" << YAML::Value << c.expert_only;
+  e << YAML::Key << "cache_prefix" << YAML::Value << c.cache_prefix;
   e << YAML::Key << "data" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "paths" << YAML::Value << c.data.paths;
   e << YAML::Key << "max_tasks" << YAML::Value << c.data.max_tasks;
@@ -236,6 +259,7 @@ std::string TrainConfigToYaml(const TrainConfig& c) {
   e << YAML::Key << "correction" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "delta_max" << YAML::Value << c.delta_max;
   e << YAML::Key << "train_vlm" << YAML::Value << c.train_vlm;
+  e << YAML::Key << "train_reducer" << YAML::Value << c.train_reducer;
   e << YAML::Key << "confidence_loss" << YAML::Value << c.confidence_loss;
   e << YAML::Key << "confidence_lambda" << YAML::Value << c.confidence_lambda;
   e << YAML::Key << "cache_hidden" << YAML::Value << c.cache_hidden;

@@ -80,11 +80,24 @@ struct TrainConfig {
   int log_every = 10;                // CSV rows, steps
   int checkpoint_every = 500;        // resumable state, steps
   std::string export_dtype = "f32";  // "f32", "f16" or "bf16" for the exported weights
+  // bc / vlash: train only the action expert and its projections; the ViT and VLM stay as
+  // init_from has them (stage 1 always freezes them unless correction.train_vlm).
+  bool expert_only = false;
+  // With the ViT and VLM frozen (expert_only, or stage 1 without train_vlm): compute each
+  // training frame's prefix once (per-layer K/V; stage 1 also the final hidden states, which
+  // its reducer reads) and train the expert on those, so a step costs no VLM forward. Held in
+  // fp16 on the host, about 250 KB per frame for configs/model/small.yaml. The frames are not
+  // augmented, so bc / vlash need augment.enabled: false (the correction stages never augment).
+  bool cache_prefix = false;
   // VLASH.
   int max_offset = 10;  // k ~ U{0..max_offset}
   // Correction.
   int delta_max = 10;                     // delta ~ U{1..delta_max}
   bool train_vlm = false;                 // stage 1: also train the VLM (SigLIP always frozen)
+  // Stage 1: train the token reducer with the expert (the paper's stage 1). false keeps the
+  // init_from reducer, so a stage-2 correction module trained on its tokens stays valid when
+  // stage 1 is continued.
+  bool train_reducer = true;
   std::string confidence_loss = "paper";  // "paper": L_pred + lambda |c + L_pred|; "nll"
   double confidence_lambda = 0.1;
   bool cache_hidden = true;  // stage 2: cache reducer(H) per frame (VLM + reducer frozen)

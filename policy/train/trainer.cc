@@ -22,6 +22,7 @@
 #include "policy/train/batch_queue.h"
 #include "policy/train/checkpoint.h"
 #include "policy/train/model_config_yaml.h"
+#include "policy/train/prefix_cache.h"
 #include "policy/train/torch_helpers.h"
 
 namespace foresight::train {
@@ -130,6 +131,7 @@ class Trainer {
   std::unique_ptr<BatchMaker> maker_;
   ReducedCache cache_;
   bool use_cache_ = false;
+  PrefixFrameCache prefix_cache_;
   std::vector<torch::Tensor> params_;
   std::vector<torch::Tensor> ema_;
   std::unique_ptr<torch::optim::AdamW> opt_;
@@ -153,6 +155,9 @@ void Trainer::BuildModels() {
     CheckpointInfo info = ReadCheckpointInfo(cfg_.init_from);
     // Stage 2 may turn a direct head residual (the weights have the same shapes).
     const bool init_residual = info.model_config.correction.residual_mean;
+    // Stage 1 trains the reducer and expert only and passes the head on as it found it.
+    if (cfg_.mode == TrainMode::kCorrectionStage1 && init_residual)
+      mcfg_.correction.residual_mean = true;
     FS_CHECK(!corr_ || !init_residual || mcfg_.correction.residual_mean, cfg_.init_from,
              ": its correction head is residual (correction.residual_mean: true); continue it with "
              "mode correction2 and correction.residual_mean: true");
@@ -181,7 +186,7 @@ void Trainer::BuildData() {
   // Caching reducer(H) costs one VLM call per frame; on-the-fly costs two per sample.
   use_cache_ = stage2 && cfg_.cache_hidden && 2 * cfg_.steps * cfg_.batch_size > frames;
   maker_ = std::make_unique<BatchMaker>(source_, train_episodes_, cfg_, mcfg_, stats_, tokenizer_,
-                                        /*need_images=*/!use_cache_);
+                                        /*need_images=*/!use_cache_ && !cfg_.cache_prefix);
 }
 
 void Trainer::SelectTrainable() {
@@ -195,19 +200,22 @@ void Trainer::SelectTrainable() {
   switch (cfg_.mode) {
     case TrainMode::kBc:
     case TrainMode::kVlash:
-      for (auto& p : model_->parameters()) take(p);
-      break;
-    case TrainMode::kCorrectionStage1:
+    case TrainMode::kCorrectionStage1: {
+      const bool stage1 = cfg_.mode == TrainMode::kCorrectionStage1;
+      const bool freeze_vlm = stage1 ? !cfg_.train_vlm : cfg_.expert_only;
+      const bool freeze_vision = stage1 || cfg_.expert_only;
       for (auto& kv : model_->named_parameters()) {
         const std::string& n = kv.key();
         const bool vision = n.find(".vision_tower.") != std::string::npos;
         const bool vlm = StartsWith(n, "paligemma_with_expert.paligemma.") && !vision;
-        if (vision || (vlm && !cfg_.train_vlm)) continue;
+        if ((vision && freeze_vision) || (vlm && freeze_vlm)) continue;
         take(kv.value());
       }
-      for (auto& kv : corr_->named_parameters())
-        if (StartsWith(kv.key(), "token_reducer.")) take(kv.value());
+      if (stage1 && cfg_.train_reducer)
+        for (auto& kv : corr_->named_parameters())
+          if (StartsWith(kv.key(), "token_reducer.")) take(kv.value());
       break;
+    }
     case TrainMode::kCorrectionStage2:
       for (auto& kv : corr_->named_parameters())
         if (!StartsWith(kv.key(), "token_reducer.")) take(kv.value());
@@ -259,7 +267,6 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
     auto [total, pred] = correction::PaperConfidenceLoss(mu, lv, target, cfg_.confidence_lambda);
     return {total, pred.detach()};
   }
-  pi05::PrefixInputs in = BatchPrefix(b, mcfg_, device_, false);
   torch::Tensor actions = ToTensor(b.actions, {B, H, A}, device_);
   torch::Tensor mask = ToTensor(b.step_mask, {B, H}, device_);
   Rng trng(SeedFor({cfg_.seed, s, 0xF10u}));
@@ -271,13 +278,19 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
   if (mcfg_.state_conditioning) cond.state = ToTensor(b.state, {B, P}, device_);
   if (cfg_.mode == TrainMode::kCorrectionStage1) {
     torch::Tensor h_f;
-    {
+    if (cfg_.cache_prefix) {
+      h_f = prefix_cache_.FutureHidden(b.samples, device_);
+    } else {
       torch::NoGradGuard ng;
       h_f = model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, true)).hidden;
     }
     cond.future = corr_->token_reducer->forward(h_f);
   }
-  torch::Tensor loss = model_->FlowMatchingLoss(in, actions, noise, t, cond, mask);
+  torch::Tensor loss = cfg_.cache_prefix
+                           ? model_->FlowMatchingLoss(prefix_cache_.Rows(b.samples, device_),
+                                                      actions, noise, t, cond, mask)
+                           : model_->FlowMatchingLoss(BatchPrefix(b, mcfg_, device_, false),
+                                                      actions, noise, t, cond, mask);
   return {loss.to(torch::kFloat32), torch::Tensor()};
 }
 
@@ -420,6 +433,15 @@ RunSummary Trainer::Run() {
     std::fprintf(stderr, "caching reducer(H) of %zu training episodes\n", train_episodes_.size());
     cache_ = BuildReducedCache(*model_, *corr_, *maker_, source_, train_episodes_, 64, device_,
                                autocast_, opts_.progress);
+  }
+  if (cfg_.cache_prefix) {
+    // The weights it reads are frozen, so a resumed run rebuilds the same cache.
+    const bool stage1 = cfg_.mode == TrainMode::kCorrectionStage1;
+    std::fprintf(stderr, "caching the prefix of %zu training episodes\n", train_episodes_.size());
+    prefix_cache_ = PrefixFrameCache::Build(*model_, *maker_, source_, train_episodes_, 64, device_,
+                                            autocast_, /*keep_hidden=*/stage1, opts_.progress);
+    std::fprintf(stderr, "prefix cache: %lld frames, %.0f MB\n",
+                 static_cast<long long>(prefix_cache_.frames()), prefix_cache_.bytes() / 1e6);
   }
   model_->train();
   if (corr_) corr_->train();

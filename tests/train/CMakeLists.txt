@@ -8,3 +8,5 @@ foresight_add_test(train_test SOURCES train_test.cc LIBS foresight_train LABELS 
 foresight_protobuf_first(train_test)
 foresight_add_test(shipped_checkpoints_test SOURCES shipped_checkpoints_test.cc LIBS foresight_train)
 foresight_protobuf_first(shipped_checkpoints_test)
+foresight_add_test(prefix_cache_test SOURCES prefix_cache_test.cc LIBS foresight_train LABELS slow)
+foresight_protobuf_first(prefix_cache_test)
