@@ -16,16 +16,9 @@ PrefixFrameCache PrefixFrameCache::Build(pi05::Pi05ModelImpl& model, const Batch
   FS_CHECK(batch > 0, "PrefixFrameCache: batch must be > 0");
   const auto& cfg = model.config();
   PrefixFrameCache cache;
-  cache.offsets_.assign(source.num_episodes(), -1);
-  std::vector<std::pair<int, int>> frames;
-  for (int e : episodes) {
-    cache.offsets_[e] = static_cast<std::int64_t>(frames.size());
-    for (int t = 0; t < source.episode(e).length(); ++t) frames.emplace_back(e, t);
-  }
+  const std::vector<std::pair<int, int>> frames = CacheFrames(source, episodes, &cache.offsets_);
   const auto n_frames = static_cast<std::int64_t>(frames.size());
   FS_CHECK(n_frames > 0, "PrefixFrameCache: no frames to cache");
-  const int64_t C = cfg.num_cameras, S = cfg.vision.image_size_px, L = cfg.max_token_len;
-  const size_t img = 3ul * C * S * S;
   torch::NoGradGuard no_grad;
   const bool was_training = model.is_training();
   model.eval();
@@ -33,17 +26,7 @@ PrefixFrameCache PrefixFrameCache::Build(pi05::Pi05ModelImpl& model, const Batch
   if (progress) bar = std::make_unique<Progress>("cache prefix", n_frames);
   for (int64_t start = 0; start < n_frames; start += batch) {
     const int64_t n = std::min<int64_t>(batch, n_frames - start);
-    Batch b;
-    b.size = static_cast<int>(n);
-    b.images.resize(n * img);
-    b.image_mask.resize(n * C);
-    b.tokens.resize(n * L);
-    b.token_mask.resize(n * L);
-    for (int64_t i = 0; i < n; ++i) {
-      auto [e, t] = frames[start + i];
-      maker.FrameInputs(e, t, b.images.data() + i * img, b.image_mask.data() + i * C,
-                        b.tokens.data() + i * L, b.token_mask.data() + i * L);
-    }
+    const Batch b = FrameBatch(maker, cfg, frames, start, n);
     pi05::PrefixCache pc;
     {
       CudaBf16Autocast ac(autocast && device.is_cuda());

@@ -100,20 +100,44 @@ torch::Tensor ReducedCache::Rows(const std::vector<SampleAlignment>& samples, bo
   return tokens.index_select(0, ToTensor(idx, {static_cast<int64_t>(idx.size())}, device));
 }
 
+std::vector<std::pair<int, int>> CacheFrames(const DemoSource& source,
+                                             const std::vector<int>& episodes,
+                                             std::vector<std::int64_t>* offsets) {
+  offsets->assign(source.num_episodes(), -1);
+  std::vector<std::pair<int, int>> frames;
+  for (int e : episodes) {
+    (*offsets)[e] = static_cast<std::int64_t>(frames.size());
+    for (int t = 0; t < source.episode(e).length(); ++t) frames.emplace_back(e, t);
+  }
+  return frames;
+}
+
+Batch FrameBatch(const BatchMaker& maker, const pi05::Pi05Config& cfg,
+                 const std::vector<std::pair<int, int>>& frames, std::int64_t start,
+                 std::int64_t n) {
+  const int64_t C = cfg.num_cameras, S = cfg.vision.image_size_px, L = cfg.max_token_len;
+  const size_t img = 3ul * C * S * S;
+  Batch b;
+  b.size = static_cast<int>(n);
+  b.images.resize(n * img);
+  b.image_mask.resize(n * C);
+  b.tokens.resize(n * L);
+  b.token_mask.resize(n * L);
+  for (int64_t i = 0; i < n; ++i) {
+    auto [e, t] = frames[start + i];
+    maker.FrameInputs(e, t, b.images.data() + i * img, b.image_mask.data() + i * C,
+                      b.tokens.data() + i * L, b.token_mask.data() + i * L);
+  }
+  return b;
+}
+
 ReducedCache BuildReducedCache(pi05::Pi05ModelImpl& model, correction::FutureCorrectionImpl& corr,
                                const BatchMaker& maker, const DemoSource& source,
                                const std::vector<int>& episodes, int batch, torch::Device device,
                                bool autocast, bool progress) {
   const auto& cfg = model.config();
   ReducedCache cache;
-  cache.offsets.assign(source.num_episodes(), -1);
-  std::vector<std::pair<int, int>> frames;
-  for (int e : episodes) {
-    cache.offsets[e] = static_cast<std::int64_t>(frames.size());
-    for (int t = 0; t < source.episode(e).length(); ++t) frames.emplace_back(e, t);
-  }
-  const int64_t C = cfg.num_cameras, S = cfg.vision.image_size_px, L = cfg.max_token_len;
-  const size_t img = 3ul * C * S * S;
+  const std::vector<std::pair<int, int>> frames = CacheFrames(source, episodes, &cache.offsets);
   std::vector<torch::Tensor> parts;
   torch::NoGradGuard no_grad;
   model.eval();
@@ -122,17 +146,7 @@ ReducedCache BuildReducedCache(pi05::Pi05ModelImpl& model, correction::FutureCor
   if (progress) bar = std::make_unique<Progress>("cache reducer(H)", frames.size());
   for (size_t start = 0; start < frames.size(); start += batch) {
     const int64_t n = std::min<int64_t>(batch, frames.size() - start);
-    Batch b;
-    b.size = static_cast<int>(n);
-    b.images.resize(n * img);
-    b.image_mask.resize(n * C);
-    b.tokens.resize(n * L);
-    b.token_mask.resize(n * L);
-    for (int64_t i = 0; i < n; ++i) {
-      auto [e, t] = frames[start + i];
-      maker.FrameInputs(e, t, b.images.data() + i * img, b.image_mask.data() + i * C,
-                        b.tokens.data() + i * L, b.token_mask.data() + i * L);
-    }
+    const Batch b = FrameBatch(maker, cfg, frames, static_cast<int64_t>(start), n);
     CudaBf16Autocast ac(autocast && device.is_cuda());
     pi05::PrefixCache pc = model.EncodePrefix(BatchPrefix(b, cfg, device, false));
     parts.push_back(corr.token_reducer->forward(pc.hidden).to(torch::kFloat32));

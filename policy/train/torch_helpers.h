@@ -4,7 +4,9 @@
 
 #include <torch/torch.h>
 
+#include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "policy/correction/correction.h"
@@ -47,6 +49,17 @@ correction::FutureOutput CorrectionFromReduced(correction::FutureCorrectionImpl&
                                                const torch::Tensor& actions,
                                                const torch::Tensor& action_mask,
                                                const torch::Tensor& delta);
+
+// Every frame (episode, t) of `episodes` in order; offsets[e] (sized to the source, -1 for
+// episodes not listed) is the index of episode e's frame 0. The row layout of the caches.
+std::vector<std::pair<int, int>> CacheFrames(const DemoSource& source,
+                                             const std::vector<int>& episodes,
+                                             std::vector<std::int64_t>* offsets);
+
+// The unaugmented model inputs (images, masks, prompt) of frames[start, start + n) as one batch.
+Batch FrameBatch(const BatchMaker& maker, const pi05::Pi05Config& cfg,
+                 const std::vector<std::pair<int, int>>& frames, std::int64_t start,
+                 std::int64_t n);
 
 // reducer(H) [N, T', D] (fp32, on `device`) of every frame of `episodes`, row
 // offsets[e] + t for frame t of episode e (offsets sized to the source, -1 when not cached).

@@ -22,49 +22,21 @@
 #include "policy/train/torch_helpers.h"
 #include "policy/train/trainer.h"
 #include "tests/train/fixture.h"
+#include "tests/train/train_run_fixture.h"
 
 namespace foresight::train {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ReadBytes;
 
-class PrefixCacheTest : public ::testing::Test {
+class PrefixCacheTest : public testing::TrainRunTest {
  protected:
-  void SetUp() override {
-    torch::set_num_threads(1);
-    source_ = std::make_unique<InMemoryDemoSource>(testing::MakeFixture(2, 3, 24));
-    dir_ = fs::temp_directory_path() /
-           ("foresight_prefix_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  TrainConfig Config(std::vector<std::string> sets = {}) {
-    return LoadTrainConfig(RepoPath("tests/train/data/tiny_train.yaml"), sets);
-  }
-  RunOptions Opts(const std::string& name) {
-    RunOptions o;
-    o.out_dir = (dir_ / name).string();
-    o.progress = false;
-    o.command_line = "test";
-    return o;
-  }
   std::string TrainBc() {
     Train(Config({"steps=4"}), *source_, Opts("bc"));
     return (dir_ / "bc/checkpoint").string();
   }
-  std::unique_ptr<InMemoryDemoSource> source_;
-  fs::path dir_;
 };
-
-std::string ReadBytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // One batch of the correction-1 sampler (it has future frames), its loss through the joint
 // forward and through cached prefixes, on random weights (every path live).

@@ -1,0 +1,60 @@
+// A gtest fixture for training runs: the synthetic fixture demos, a scratch directory per
+// test, the tiny training config with overrides, and run options writing into the directory.
+#ifndef FORESIGHT_TESTS_TRAIN_TRAIN_RUN_FIXTURE_H_
+#define FORESIGHT_TESTS_TRAIN_TRAIN_RUN_FIXTURE_H_
+
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/paths.h"
+#include "policy/train/trainer.h"
+#include "tests/train/fixture.h"
+
+namespace foresight::train::testing {
+
+inline std::string ReadBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class TrainRunTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    torch::set_num_threads(1);
+    source_ = std::make_unique<InMemoryDemoSource>(MakeFixture(2, 3, 24));
+    dir_ =
+        std::filesystem::temp_directory_path() /
+        ("foresight_train_" +
+         std::string(::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  TrainConfig Config(std::vector<std::string> sets = {}) {
+    return LoadTrainConfig(RepoPath("tests/train/data/tiny_train.yaml"), sets);
+  }
+  RunOptions Opts(const std::string& name) {
+    RunOptions o;
+    o.out_dir = (dir_ / name).string();
+    o.progress = false;
+    o.command_line = "test";
+    return o;
+  }
+  std::unique_ptr<InMemoryDemoSource> source_;
+  std::filesystem::path dir_;
+};
+
+}  // namespace foresight::train::testing
+
+#endif  // FORESIGHT_TESTS_TRAIN_TRAIN_RUN_FIXTURE_H_
