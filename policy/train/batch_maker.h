@@ -64,6 +64,7 @@ class BatchMaker {
                    std::int64_t* tokens, std::uint8_t* token_mask) const;
 
   int image_size() const { return model_.vision.image_size_px; }
+  const pi05::Pi05Config& model_config() const { return model_; }
 
  private:
   void Fill(const SampleAlignment& s, int slot, Rng& rng, Batch& b) const;

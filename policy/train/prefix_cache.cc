@@ -26,7 +26,7 @@ PrefixFrameCache PrefixFrameCache::Build(pi05::Pi05ModelImpl& model, const Batch
   if (progress) bar = std::make_unique<Progress>("cache prefix", n_frames);
   for (int64_t start = 0; start < n_frames; start += batch) {
     const int64_t n = std::min<int64_t>(batch, n_frames - start);
-    const Batch b = FrameBatch(maker, cfg, frames, start, n);
+    const Batch b = FrameBatch(maker, frames, start, n);
     pi05::PrefixCache pc;
     {
       CudaBf16Autocast ac(autocast && device.is_cuda());

@@ -112,9 +112,9 @@ std::vector<std::pair<int, int>> CacheFrames(const DemoSource& source,
   return frames;
 }
 
-Batch FrameBatch(const BatchMaker& maker, const pi05::Pi05Config& cfg,
-                 const std::vector<std::pair<int, int>>& frames, std::int64_t start,
-                 std::int64_t n) {
+Batch FrameBatch(const BatchMaker& maker, const std::vector<std::pair<int, int>>& frames,
+                 std::int64_t start, std::int64_t n) {
+  const pi05::Pi05Config& cfg = maker.model_config();
   const int64_t C = cfg.num_cameras, S = cfg.vision.image_size_px, L = cfg.max_token_len;
   const size_t img = 3ul * C * S * S;
   Batch b;
@@ -146,7 +146,7 @@ ReducedCache BuildReducedCache(pi05::Pi05ModelImpl& model, correction::FutureCor
   if (progress) bar = std::make_unique<Progress>("cache reducer(H)", frames.size());
   for (size_t start = 0; start < frames.size(); start += batch) {
     const int64_t n = std::min<int64_t>(batch, frames.size() - start);
-    const Batch b = FrameBatch(maker, cfg, frames, static_cast<int64_t>(start), n);
+    const Batch b = FrameBatch(maker, frames, static_cast<int64_t>(start), n);
     CudaBf16Autocast ac(autocast && device.is_cuda());
     pi05::PrefixCache pc = model.EncodePrefix(BatchPrefix(b, cfg, device, false));
     parts.push_back(corr.token_reducer->forward(pc.hidden).to(torch::kFloat32));

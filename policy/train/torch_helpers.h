@@ -57,9 +57,8 @@ std::vector<std::pair<int, int>> CacheFrames(const DemoSource& source,
                                              std::vector<std::int64_t>* offsets);
 
 // The unaugmented model inputs (images, masks, prompt) of frames[start, start + n) as one batch.
-Batch FrameBatch(const BatchMaker& maker, const pi05::Pi05Config& cfg,
-                 const std::vector<std::pair<int, int>>& frames, std::int64_t start,
-                 std::int64_t n);
+Batch FrameBatch(const BatchMaker& maker, const std::vector<std::pair<int, int>>& frames,
+                 std::int64_t start, std::int64_t n);
 
 // reducer(H) [N, T', D] (fp32, on `device`) of every frame of `episodes`, row
 // offsets[e] + t for frame t of episode e (offsets sized to the source, -1 when not cached).
