@@ -21,6 +21,7 @@ struct EvalArgs {
   int jobs = 2;
   int batch = 0;  // 0 = the config's
   std::string shard = "0/1";
+  std::string inits = "all";
   std::string out;
   bool no_report = false;
   bool realtime = false;
@@ -54,11 +55,15 @@ void RunEval(const EvalArgs& a) {
   o.out_dir = a.out;
   o.jobs = a.jobs;
   o.shard = ParseShard(a.shard);
+  o.inits = ParseInitRange(a.inits);
   const SweepSummary s = RunSweep(config, o);
+  const std::string scope =
+      o.inits.IsAll() ? "this shard" : StrCat("this shard's --inits ", a.inits);
   std::printf(
-      "%lld episodes run, %lld already done, of %lld in this shard; %.1f s, %.0f "
+      "%lld episodes run, %lld already done, of %lld in %s; %.1f s, %.0f "
       "episodes/hour -> %s\n",
-      s.ran, s.already_done, s.total_points, s.wall_s, s.episodes_per_hour, s.log_path.c_str());
+      s.ran, s.already_done, s.total_points, scope.c_str(), s.wall_s, s.episodes_per_hour,
+      s.log_path.c_str());
   if (o.shard.count > 1) {
     std::printf("shard %d/%d %s; when all shards are done: foresight eval merge %s\n",
                 o.shard.index, o.shard.count, s.complete ? "complete" : "INCOMPLETE",
@@ -82,6 +87,10 @@ void AddEvalCommand(CLI::App& root) {
   cmd->add_option("--batch", a->batch,
                   "episodes per worker at once, policy calls batched (= --set batch=K)");
   cmd->add_option("--shard", a->shard, "run shard i of N (i/N)")->capture_default_str();
+  cmd->add_option("--inits", a->inits,
+                  "run only the init states A:B (A <= init < B) of every task, to fill a long "
+                  "sweep's table coarse-to-fine; records equal a whole run's")
+      ->capture_default_str();
   cmd->add_option("--out", a->out, "run directory (default results/<name>)");
   cmd->add_flag("--no-report", a->no_report, "skip the report after the sweep");
   cmd->add_flag("--realtime", a->realtime,

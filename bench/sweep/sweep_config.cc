@@ -407,6 +407,30 @@ Shard ParseShard(const std::string& text) {
   return s;
 }
 
+InitRange ParseInitRange(const std::string& text) {
+  InitRange r;
+  if (text == "all") return r;
+  const size_t colon = text.find(':');
+  bool ok = colon != std::string::npos && colon > 0;
+  if (ok) {
+    try {
+      size_t a = 0;
+      r.begin = std::stoi(text.substr(0, colon), &a);
+      ok = a == colon;
+      if (ok && colon + 1 < text.size()) {
+        size_t b = 0;
+        r.end = std::stoi(text.substr(colon + 1), &b);
+        ok = b == text.size() - colon - 1;
+      }
+    } catch (const std::exception&) {
+      ok = false;
+    }
+  }
+  FS_CHECK(ok && r.begin >= 0 && r.begin < r.end, "--inits '", text,
+           "': expected A:B with 0 <= A < B, A: or all (e.g. 0:4)");
+  return r;
+}
+
 std::vector<SweepPoint> ShardPoints(const std::vector<SweepPoint>& points, const Shard& s) {
   std::vector<SweepPoint> out;
   for (size_t i = static_cast<size_t>(s.index); i < points.size();

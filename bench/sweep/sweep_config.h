@@ -37,6 +37,7 @@
 #define FORESIGHT_BENCH_SWEEP_SWEEP_CONFIG_H_
 
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -127,6 +128,19 @@ struct Shard {
 Shard ParseShard(const std::string& text);
 // The points of shard `s` (every N-th point starting at i): the shards partition the sweep.
 std::vector<SweepPoint> ShardPoints(const std::vector<SweepPoint>& points, const Shard& s);
+
+// Init states [begin, end) of every task: `--inits 0:4` runs the first four of each task before
+// the rest, so a long sweep yields a complete, coarser table early. A unit of work (a point, or
+// with batch > 1 a batch group) belongs to the range of its first point's init index, so ranges
+// that cover 0.. partition the sweep and their records equal one uninterrupted run's.
+struct InitRange {
+  int begin = 0;
+  int end = std::numeric_limits<int>::max();
+  bool Contains(int init) const { return init >= begin && init < end; }
+  bool IsAll() const { return begin == 0 && end == std::numeric_limits<int>::max(); }
+};
+// "A:B" (A < B), "A:" (from A on) or "all". Throws Error naming the text.
+InitRange ParseInitRange(const std::string& text);
 // The batch groups of shard `s` for batched workers (bench/runner/policy_batcher.h): the
 // points ordered stably by (method, Delta, Delta_ae, theta), so a group's episodes make the
 // same kinds of calls on the same policy, cut into groups of `batch`; shard s takes every N-th

@@ -4,12 +4,14 @@
 #include <sys/utsname.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <ctime>
 #include <exception>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -195,6 +197,13 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   } else {
     units = BatchGroups(all, config.batch, options.shard);
   }
+  if (!options.inits.IsAll()) {
+    units.erase(std::remove_if(units.begin(), units.end(),
+                               [&](const std::vector<SweepPoint>& u) {
+                                 return !options.inits.Contains(u.front().spec.init_index);
+                               }),
+                units.end());
+  }
   sum.log_path = ShardLogPath(sum.out_dir, options.shard);
 
   std::set<std::string> completed;
@@ -303,6 +312,12 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   info["jobs"] = options.jobs;
   info["batch"] = config.batch;
   info["shard"] = StrCat(options.shard.index, "/", options.shard.count);
+  if (!options.inits.IsAll()) {
+    info["inits"] = StrCat(options.inits.begin, ":",
+                           options.inits.end == std::numeric_limits<int>::max()
+                               ? std::string()
+                               : std::to_string(options.inits.end));
+  }
   info["policy"] = config.policy.name;
   info["points"] = sum.total_points;
   info["already_done"] = sum.already_done;

@@ -26,6 +26,7 @@ struct SweepOptions {
   std::string out_dir;   // run directory; empty = RepoPath("results/" + config.name)
   int jobs = 2;          // worker threads, each with its own EpisodeRunner (Env, policy)
   Shard shard;           // {0, 1} = everything
+  InitRange inits;       // init states to run now (default all), applied after the shard
   bool progress = true;  // progress bar + ETA on stderr
   // Test hook: stop after this many episodes were appended in this invocation (-1 = never),
   // leaving the directory exactly as a kill between two episodes would.

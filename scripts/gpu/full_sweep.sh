@@ -3,14 +3,15 @@
 # device call and across sessions: about 4 h of device time at the probe's 9,000 episodes/h,
 # against 30 minutes of device time a session.
 #
-# Carried: the tree with all three checkpoints/ and results/full/ (the records so far, committed
+# Its records are CUDA bf16 at batch 8, so they live apart from the CPU run's results/full.
+# Carried: the tree with all three checkpoints/ and results/full_gpu/ (the records so far, committed
 # as gzipped shard logs), and .gpu-debs made with `FS_GPU_GL=egl scripts/gpu/fetch_debs.sh`
 # (9 MB: EGL rendering, no OSMesa) so that everything fits the 64 MiB carry.
-# Each call: builds foresight once per machine, seeds /tmp/full with the carried records, runs
+# Each call: builds foresight once per machine, seeds /tmp/full_gpu with the carried records, runs
 # FS_PROCS shard processes (`foresight eval --shard i/N`, batch FS_BATCH on CUDA in FS_DTYPE)
 # for FS_SWEEP_S seconds, and returns every shard log that grew, gzipped, with the run's
 # config.resolved.yaml and policy_fingerprints.yaml, in $OUT/full_records.tar. Back here:
-#   tar -xf $FILES_AT/full_records.tar -C results/full && git add results/full && git commit
+#   tar -xf $FILES_AT/full_records.tar -C results/full_gpu && git add results/full_gpu && git commit
 # A run resumes from whatever it finds (episode logs are append-only; a group of batched points
 # cut short runs again whole but appends only its missing records), so a call may die at any
 # moment without losing more than its unfinished batch groups. When the sweep is complete:
@@ -18,8 +19,8 @@
 # Defaults: FS_SWEEP_S 480, FS_PROCS 12, FS_BATCH 8, FS_DTYPE bf16.
 set -uo pipefail
 cd "$(dirname "$0")/../.."
-REC=results/full
-RUN=/tmp/full
+REC=results/full_gpu
+RUN=/tmp/full_gpu
 OUT="${OUT:-/tmp/out}"
 
 unpack() {  # the committed records into $RUN

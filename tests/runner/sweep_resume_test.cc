@@ -296,5 +296,44 @@ TEST(SweepResume, BatchedRunsFixedGroups) {
   EXPECT_THROW(LoadSweepConfig(root + "/c.yaml", {"batch=0"}), Error);
 }
 
+// --inits runs a sweep coarse-to-fine: ranges that cover every init state add up to the whole
+// run, record for record, batched or not, and a range runs only the units that start in it.
+TEST(SweepResume, InitRangesPartitionTheSweep) {
+  ASSERT_TRUE(kBatchSensitiveRegistered);
+  const std::string root = testing::TempDir("inits");
+  const std::string cfg = testing::WriteFile(root + "/c.yaml", kConfig);
+  for (const char* batch : {"batch=1", "batch=2"}) {
+    const SweepConfig c =
+        LoadSweepConfig(cfg, {"policy={name: batch_sensitive}", "init_states=4", batch});
+    long long low = 0, high = 0;
+    for (const auto& p : ExpandSweep(c)) ++(p.spec.init_index < 2 ? low : high);
+    ASSERT_GT(low, 0);
+    ASSERT_GT(high, 0);
+    const std::string whole = root + "/whole_" + batch, parts = root + "/parts_" + batch;
+    RunSweep(c, Opts(whole, 2));
+    SweepOptions o = Opts(parts, 2);
+    o.inits = ParseInitRange("0:2");
+    const SweepSummary first = RunSweep(c, o);
+    EXPECT_TRUE(first.complete);
+    EXPECT_EQ(first.ran, low) << batch;
+    for (const auto& r : ReadRunRecords(parts)) EXPECT_LT(r.init_index, 2) << batch;
+    o.inits = ParseInitRange("2:");
+    EXPECT_EQ(RunSweep(c, o).ran, high) << batch;
+    EXPECT_EQ(Lines(parts), Lines(whole)) << batch;
+  }
+  EXPECT_EQ(ParseInitRange("3:7").begin, 3);
+  EXPECT_EQ(ParseInitRange("3:7").end, 7);
+  EXPECT_TRUE(ParseInitRange("all").IsAll());
+  EXPECT_TRUE(ParseInitRange("5:").Contains(1000));
+  for (const char* bad : {"4:4", "5:2", ":3", "-1:2", "a:b", "3", "1:2x"}) {
+    try {
+      ParseInitRange(bad);
+      FAIL() << "accepted --inits " << bad;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace foresight

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# The full sweep (configs/sweeps/full.yaml, 37,800 episodes, batch 4) on this machine's CPU,
+# coarse to fine across sessions: init states 0-3 of every task, then 4-7, ..., 16-19
+# (`foresight eval --inits`), so that after each block a complete table with 4, 8, ... episodes
+# per task and cell exists. At about 1,300 episodes/h on the 2-core VM a block is about 5.8 h.
+#
+# The records live in results/full/episodes.jsonl.gz (committed); the run directory
+# $FS_RUN_DIR (default /tmp/full) is unpacked from it when it has no records. Each call runs
+# for FS_SWEEP_S seconds (default 7200) and is then killed (SIGINT: every finished episode was
+# flushed, a half-written last line is dropped on resume, and the unfinished batch groups run
+# again next time, appending only their missing records), packs the
+# records back into results/full/ and writes the report of what is there (report.md, table1.*,
+# per_task.csv, metrics.csv, plots/). Then: git add results/full && git commit.
+#   FS_JOBS      worker threads (default 2)
+#   FS_BLOCK     init states per block (default 4; keep it a multiple of the batch size)
+#   --report     only pack and report, run nothing
+# OpenBLAS: the run takes the AVX-512 kernels where the CPU has them (1.17x on this VM's sweep,
+# results/perf/harness.md), whatever OPENBLAS_CORETYPE the environment pinned; each invocation's
+# kernel set is in run_info.jsonl's machine line.
+set -uo pipefail
+cd "$(dirname "$0")/.."
+REC=results/full
+RUN="${FS_RUN_DIR:-/tmp/full}"
+BLOCK="${FS_BLOCK:-4}"
+INITS=20  # configs/sweeps/full.yaml's init_states
+unset OPENBLAS_CORETYPE
+source scripts/env.sh
+BIN=build/app/foresight
+[ -x "$BIN" ] || { echo "$BIN is missing: run scripts/build.sh build first"; exit 1; }
+mkdir -p "$REC" "$RUN"
+
+if ! ls "$RUN"/episodes*.jsonl >/dev/null 2>&1 && [ -f "$REC/episodes.jsonl.gz" ]; then
+  gunzip -c "$REC/episodes.jsonl.gz" >"$RUN/episodes.jsonl"
+  cp "$REC/config.resolved.yaml" "$REC/policy_fingerprints.yaml" "$RUN/"
+  [ -f "$REC/run_info.jsonl" ] && cp "$REC/run_info.jsonl" "$RUN/"
+  echo "unpacked $(wc -l <"$RUN/episodes.jsonl") records into $RUN"
+fi
+
+if [ "${1:-}" != --report ]; then
+  deadline=$(( $(date +%s) + ${FS_SWEEP_S:-7200} ))
+  for ((b = 0; b < INITS; b += BLOCK)); do
+    left=$(( deadline - $(date +%s) ))
+    [ "$left" -gt 0 ] || break
+    # a finished block is skipped in seconds: every one of its points is already recorded
+    timeout --signal=INT "$left" "$BIN" eval --config configs/sweeps/full.yaml --out "$RUN" \
+      --jobs "${FS_JOBS:-2}" --inits "$b:$((b + BLOCK))" --no-report
+    rc=$?
+    [ "$rc" -eq 124 ] && break           # out of time
+    [ "$rc" -eq 0 ] || { echo "eval failed (exit $rc)"; exit "$rc"; }
+  done
+fi
+
+# Pack: one file, ordered as the sweep's points, missing points counted.
+"$BIN" eval merge "$RUN" || exit 1
+gzip -9 -c "$RUN/episodes.jsonl" >"$REC/episodes.jsonl.gz.tmp" &&
+  mv "$REC/episodes.jsonl.gz.tmp" "$REC/episodes.jsonl.gz"
+cp "$RUN/config.resolved.yaml" "$RUN/policy_fingerprints.yaml" "$RUN/run_info.jsonl" "$REC/"
+"$BIN" report "$RUN" || exit 1
+rm -rf "$REC/plots"
+cp -r "$RUN"/report.md "$RUN"/table1.md "$RUN"/table1.csv "$RUN"/per_task.csv \
+  "$RUN"/metrics.csv "$RUN"/plots "$REC/"
+echo "results/full: $(gunzip -c "$REC/episodes.jsonl.gz" | wc -l) of 37,800 episodes"
