@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The full sweep (configs/sweeps/full.yaml, 37,800 episodes, batch 4) on this machine's CPU,
+# The full sweep (configs/sweeps/full.yaml, 38,400 episodes, batch 4) on this machine's CPU,
 # coarse to fine across sessions: init states 0-3 of every task, then 4-7, ..., 16-19
 # (`foresight eval --inits`), so that after each block a complete table with 4, 8, ... episodes
-# per task and cell exists. At about 1,300 episodes/h on the 2-core VM a block is about 5.8 h.
+# per task and cell exists. A block is 7,680 episodes: about 4 h on the 2-core VM (2,700
+# episodes/h on Spatial's short episodes).
 #
 # The records live in results/full/episodes.jsonl.gz (committed); the run directory
 # $FS_RUN_DIR (default /tmp/full) is unpacked from it when it has no records. Each call runs
@@ -59,4 +60,4 @@ cp "$RUN/config.resolved.yaml" "$RUN/policy_fingerprints.yaml" "$RUN/run_info.js
 rm -rf "$REC/plots"
 cp -r "$RUN"/report.md "$RUN"/table1.md "$RUN"/table1.csv "$RUN"/per_task.csv \
   "$RUN"/metrics.csv "$RUN"/plots "$REC/"
-echo "results/full: $(gunzip -c "$REC/episodes.jsonl.gz" | wc -l) of 37,800 episodes"
+echo "results/full: $(gunzip -c "$REC/episodes.jsonl.gz" | wc -l) of 38,400 episodes"

@@ -194,6 +194,19 @@ ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) 
   } else {
     out.warnings.push_back(dir + " has no config.resolved.yaml: every record goes into Table 1");
   }
+  if (config) {
+    // A sweep still running (or filled coarse to fine with --inits) reports what it has; say so.
+    std::set<std::string> recorded;
+    for (const auto& r : all) recorded.insert(EpisodeKey(r));
+    for (const auto& p : ExpandSweep(*config)) {
+      ++out.expected;
+      out.covered += recorded.count(PointKey(p)) > 0 ? 1 : 0;
+    }
+    if (out.covered < out.expected) {
+      out.warnings.push_back(StrCat("partial run: ", out.covered, " of the config's ", out.expected,
+                                    " episodes are recorded"));
+    }
+  }
   const std::vector<EpisodeRecord> main = MainTableRecords(all, config);
   TableOptions topt;
   topt.methods = {"vlash", "rtc", "foresight", "foresight_sched", "naive_async"};
@@ -214,7 +227,13 @@ ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) 
     md += StrCat("Config: `config.resolved.yaml` (policy `", config->policy.name, "`, control ",
                  config->control_hz, " Hz, main θ = ", config->theta, "). ");
   }
-  md += StrCat(out.episodes, " episodes.\n\n## Table 1: success rate (%) by latency Δ\n\n",
+  md += StrCat(out.episodes, " episodes");
+  if (out.covered < out.expected) {
+    md += StrCat(": a partial run, ", out.covered, " of the config's ", out.expected, " (",
+                 Pct(static_cast<double>(out.covered) / static_cast<double>(out.expected)),
+                 "%); cells show what is recorded so far");
+  }
+  md += StrCat(".\n\n## Table 1: success rate (%) by latency Δ\n\n",
                "Cells: success rate over every task and init state of the suite, (episodes). "
                "Sync: the synchronous baseline (the robot waits for every chunk). Avg: "
                "unweighted mean over the Δ rows.\n\n",

@@ -27,6 +27,8 @@ struct ReportOutputs {
   std::vector<std::string> files;  // everything written
   std::vector<std::string> warnings;
   long long episodes = 0;
+  long long expected = 0;  // points of the run's config (0 without config.resolved.yaml)
+  long long covered = 0;   // of those, the ones with a record
 };
 
 // Reads RUN_DIR (episodes*.jsonl and config.resolved.yaml when present) and writes report.md,

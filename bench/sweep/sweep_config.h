@@ -8,7 +8,7 @@
 //                                  # (bench/runner/policy_batcher.h); part of the result, as
 //                                  # a batched forward rounds differently: see BatchGroups
 //   step_confidence: all           # which records keep their per-step confidence series:
-//                                  # all | foresight_sched | none (the full sweep's 37,800
+//                                  # all | foresight_sched | none (the full sweep's 38,400
 //                                  # records are ~144 MB with it, ~3x less without)
 //   policy: {name: scripted, config: {}}          # bench/runner/policy_factory.h
 //   method_policies:               # optional: a method's own policy instead of `policy`

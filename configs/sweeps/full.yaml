@@ -1,15 +1,16 @@
 # The whole Table 1 analogue: 4 suites x 10 tasks x 20 init states x Delta = 1..9 x every
 # method, Sync on top, plus the theta ablation on LIBERO-Spatial at Delta = 5 (the paper's
-# Figure: success rate and control frequency vs theta). 36,800 + 1,000 episodes. On this CPU:
-# `scripts/full_sweep.sh`, over several sessions, init states 0-3 of every task first, then 4-7,
-# ... (`--inits`), so a complete, coarser table exists early; its records go to results/full.
+# Figure: success rate and control frequency vs theta). 36,800 + 1,600 episodes (the ablation's
+# foresight points at Delta = 5 are the main table's). On this CPU: `scripts/full_sweep.sh`,
+# over several sessions, init states 0-3 of every task first, then 4-7, ... (`--inits`), so a
+# complete, coarser table exists early; its records go to results/full.
 name: full
 seed: 0
 control_hz: 20
 # 4 episodes per worker, policy calls batched (24% less CPU than unbatched here); 4 divides the
 # 20 init states, so every batch group lies inside one --inits block of 4
 batch: 4
-# 37,800 records: the per-step confidence series only where the report plots it (foresight_sched)
+# 38,400 records: the per-step confidence series only where the report plots it (foresight_sched)
 step_confidence: foresight_sched
 policy: {name: pi05, config: {checkpoint: checkpoints/base_small}}
 method_policies:

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The full sweep (configs/sweeps/full.yaml, 37,800 episodes) on the GPU machine, a piece per
+# The full sweep (configs/sweeps/full.yaml, 38,400 episodes) on the GPU machine, a piece per
 # device call and across sessions: about 4 h of device time at the probe's 9,000 episodes/h,
 # against 30 minutes of device time a session.
 #
@@ -73,7 +73,7 @@ done
 wait
 after=$(cat "$RUN"/episodes*.jsonl 2>/dev/null | wc -l)
 wall=$(( $(date +%s) - t ))
-echo "this call: $((after - before)) episodes in $wall s; $after of 37,800 recorded"
+echo "this call: $((after - before)) episodes in $wall s; $after of 38,400 recorded"
 grep -h "Error\|error:" /tmp/full.*.log | sort | uniq -c | head -5
 tail -c 300 /tmp/full.0.log | tr '\r' '\n' | tail -2
 

@@ -112,6 +112,9 @@ TEST(SweepResume, ResumedEqualsUninterrupted) {
   ReportOptions ro;
   const ReportOutputs r = WriteReport(root + "/full", ro);
   EXPECT_EQ(r.episodes, static_cast<long long>(n));
+  EXPECT_EQ(r.expected, static_cast<long long>(n));
+  EXPECT_EQ(r.covered, static_cast<long long>(n));
+  for (const auto& w : r.warnings) EXPECT_EQ(w.find("partial run"), std::string::npos) << w;
   EXPECT_NE(r.table_markdown.find("| Sync |"), std::string::npos) << r.table_markdown;
   EXPECT_NE(r.table_markdown.find("+Sched"), std::string::npos) << r.table_markdown;
   EXPECT_TRUE(std::filesystem::exists(root + "/full/table1.csv"));
@@ -317,9 +320,16 @@ TEST(SweepResume, InitRangesPartitionTheSweep) {
     EXPECT_TRUE(first.complete);
     EXPECT_EQ(first.ran, low) << batch;
     for (const auto& r : ReadRunRecords(parts)) EXPECT_LT(r.init_index, 2) << batch;
+    // the report of the half-filled run says how far it is
+    const ReportOutputs half = WriteReport(parts);
+    EXPECT_EQ(half.covered, low);
+    EXPECT_EQ(half.expected, low + high);
+    ASSERT_FALSE(half.warnings.empty());
+    EXPECT_NE(half.warnings.back().find("partial run"), std::string::npos);
     o.inits = ParseInitRange("2:");
     EXPECT_EQ(RunSweep(c, o).ran, high) << batch;
     EXPECT_EQ(Lines(parts), Lines(whole)) << batch;
+    EXPECT_EQ(WriteReport(parts).covered, low + high);
   }
   EXPECT_EQ(ParseInitRange("3:7").begin, 3);
   EXPECT_EQ(ParseInitRange("3:7").end, 7);
