@@ -37,6 +37,10 @@ void AddDemosCommand(CLI::App& root) {
                   "only the tasks k with k % N == i, in registry order (i/N): one process per "
                   "shard keeps each renderer in its own process")
       ->capture_default_str();
+  cmd->add_option("--first-init", opts->first_init,
+                  "first training init state to try (e.g. 100 for held-out demos that no "
+                  "training set of up to 100 attempts per task contains; use its own --out)")
+      ->capture_default_str();
   cmd->add_flag("!--no-partial", opts->keep_partial,
                 "write no file for a task that ends short of --per-task demos");
   cmd->callback([=] {

@@ -53,3 +53,4 @@ correction:
   max_prefix_len: 10
   layer_norm_eps: 9.9999999999999995e-07
   logvar_clip: 20
+  residual_mean: false

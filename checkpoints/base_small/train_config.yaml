@@ -2,7 +2,7 @@ run: bc_small
 mode: bc
 model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
-init_from: ""
+init_from: checkpoints/base_small
 export_base: ""
 steps: 15000
 batch_size: 64
@@ -15,6 +15,8 @@ bf16_autocast: true
 log_every: 50
 checkpoint_every: 1000
 export_dtype: f16
+expert_only: false
+cache_prefix: false
 data:
   paths:
     - /tmp/fsdata
@@ -42,6 +44,8 @@ vlash:
 correction:
   delta_max: 10
   train_vlm: false
+  train_reducer: true
   confidence_loss: paper
   confidence_lambda: 0.10000000000000001
   cache_hidden: true
+  residual_mean: false

@@ -1,9 +1,9 @@
 # Resolved sweep config (every default explicit); rerun with
 #   foresight eval --config /work/main/out/default/config.resolved.yaml
 # source config: /work/main/configs/sweeps/default.yaml
-# git revision: acb36fabbb86
-# machine: vm, 2 cores, Linux 6.18.44-fc-v1607 x86_64
-# started: 2026-12-14T18:09:27Z
+# git revision: 24f691192337
+# machine: vm, 2 cores, Linux 6.18.44-fc-v1607 x86_64, OpenBLAS Haswell
+# started: 2026-12-15T00:51:43Z
 name: default
 seed: 0
 control_hz: 20

@@ -77,7 +77,7 @@ send() {  # send SRC NAME
   cp "$1" "$OUT/train/$2" && echo "$2" >>"$STATE/sent" && sent=$((sent + 1))
 }
 for run in bc_small vlash_small correction2_small; do
-  d=build-gpu/train-runs/$run
+  d="$PWD/build-gpu/train-runs/$run"  # absolute: tar -C below changes directory first
   [ -f "$STATE/$run.done" ] || continue
   if ! grep -qxF "$run.meta.tar" "$STATE/sent"; then
     tar -cf "$STATE/$run.meta.tar" -C "$STATE" demo_files.txt \

@@ -22,8 +22,9 @@ namespace fs = std::filesystem;
 
 std::string Stem(const TaskSpec& task) { return fs::path(task.file).stem().string(); }
 
-fs::path PartsDir(const TaskSpec& task, const std::string& out_dir) {
-  return fs::path(out_dir) / task.suite / ("." + Stem(task) + ".parts");
+fs::path PartsDir(const TaskSpec& task, const std::string& out_dir, int first_init) {
+  const std::string from = first_init > 0 ? "-from-" + std::to_string(first_init) : "";
+  return fs::path(out_dir) / task.suite / ("." + Stem(task) + ".parts" + from);
 }
 
 DemoFileInfo InfoFor(const TaskSpec& task, int image_size) {
@@ -108,6 +109,7 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
   FS_CHECK(options.image_size >= 16 && options.image_size <= 256,
            "--size must be in [16, 256] px, got ", options.image_size);
   FS_CHECK(options.jobs >= 1, "--jobs must be >= 1, got ", options.jobs);
+  FS_CHECK(options.first_init >= 0, "--first-init must be >= 0, got ", options.first_init);
   DemoGenReport report;
   std::mutex mu;
   std::atomic<int> budget{options.stop_after_attempts};
@@ -133,7 +135,7 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
           progress.Advance(options.per_task, task.id + " (exists)");
           continue;
         }
-        const fs::path parts = PartsDir(task, options.out_dir);
+        const fs::path parts = PartsDir(task, options.out_dir, options.first_init);
         fs::create_directories(parts);
         // Resume: count the attempts already decided.
         int attempt = 0, successes = 0;
@@ -158,7 +160,7 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
             break;
           }
           DemoEpisode demo;
-          const bool ok = RecordDemo(task, attempt, options.image_size, &demo);
+          const bool ok = RecordDemo(task, options.first_init + attempt, options.image_size, &demo);
           const fs::path base = parts / ("attempt_" + std::to_string(attempt));
           if (ok) {
             WriteDemoFile(base.string() + ".hdf5", InfoFor(task, options.image_size), {demo});

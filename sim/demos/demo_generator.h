@@ -26,6 +26,10 @@ struct DemoGenOptions {
   std::string out_dir = "data";
   int jobs = 1;                 // tasks in parallel (threads, each with its own Env)
   int max_attempts_factor = 3;  // give up on a task after per_task * factor attempts
+  // Index of the first training init state to try. Attempt i runs init state first_init + i,
+  // so a held-out set made with first_init = N shares no episode with any training set of at
+  // most N attempts per task (from 0). Its attempts live in their own parts directory.
+  int first_init = 0;
   // Give up on a task early when its first `give_up_after` attempts all failed: an expert that
   // cannot solve a task would otherwise spend per_task * factor full-length episodes on it.
   int give_up_after = 10;

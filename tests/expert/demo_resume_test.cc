@@ -48,6 +48,28 @@ TEST(DemoResume, InterruptedRunResumesToIdenticalContent) {
     EXPECT_EQ(x.dones.back(), 1);
     EXPECT_EQ(x.agentview_rgb.size(), static_cast<size_t>(x.num_samples) * 32 * 32 * 3);
   }
+
+  // Starting the init-state stream later gives the same episodes as the full run's at those
+  // init states, in a parts directory of its own.
+  o.out_dir = (base / "from2").string();
+  o.first_init = 2;
+  o.per_task = 1;
+  DemoGenReport from2 = GenerateDemos({&task}, o);
+  ASSERT_TRUE(from2.incomplete.empty());
+  DemoReader c(DemoFilePath(task, o.out_dir));
+  ASSERT_EQ(c.demos().size(), 1u);
+  const DemoEpisode late = c.Read(c.demos()[0]);
+  EXPECT_GE(late.init_index, 2);
+  bool matched = false;
+  for (const auto& name : a.demos()) {
+    const DemoEpisode x = a.Read(name);
+    if (x.init_index != late.init_index) continue;
+    EXPECT_TRUE(x == late);
+    matched = true;
+  }
+  EXPECT_EQ(matched, late.init_index < full.attempts) << late.init_index;
+  o.first_init = -1;
+  EXPECT_THROW(GenerateDemos({&task}, o), std::exception);
   fs::remove_all(base);
 }
 
