@@ -21,8 +21,13 @@ methods: [sync, naive_async, rtc, vlash, foresight, foresight_sched]
 latency_steps: [1, 5, 9]
 expert_latency_steps: auto
 sync_latency_steps: [0]
-theta: -0.5
+# Algorithm 1 skips the VLM when the confidence (the head's estimate of -L_pred) is above theta,
+# so theta lives on the shipped module's error scale: -1.5 is about its mean held-out error at
+# Delta = 1 (1.68, results/train/correction_eval.md), i.e. skip when the prediction is expected
+# to be as good as a one-step-ahead one. Recalibrate from that table when the module changes:
+# at -0.5 (the value before 2026-12-15) the confidence almost never got above theta.
+theta: -1.5
 theta_ablation:
   suites: [libero_spatial]
   latency_steps: [5]
-  thetas: [-0.2, -0.35, -0.5, -0.65, -0.8]
+  thetas: [-0.5, -1.0, -1.5, -2.0, -3.0]

@@ -17,4 +17,4 @@ init_states: 2
 methods: [sync, naive_async, rtc, vlash, foresight, foresight_sched]
 latency_steps: [1]
 sync_latency_steps: [1]
-theta: -0.5
+theta: -1.5  # as configs/sweeps/default.yaml explains

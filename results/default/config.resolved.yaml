@@ -1,9 +1,9 @@
 # Resolved sweep config (every default explicit); rerun with
 #   foresight eval --config /work/main/out/default/config.resolved.yaml
 # source config: /work/main/configs/sweeps/default.yaml
-# git revision: 24f691192337
+# git revision: 24f691192337-dirty
 # machine: vm, 2 cores, Linux 6.18.44-fc-v1607 x86_64, OpenBLAS Haswell
-# started: 2026-12-15T00:51:43Z
+# started: 2026-12-15T01:07:37Z
 name: default
 seed: 0
 control_hz: 20
@@ -33,11 +33,11 @@ methods: [sync, naive_async, rtc, vlash, foresight, foresight_sched]
 latency_steps: [1, 5, 9]
 expert_latency_steps: auto
 sync_latency_steps: [0]
-theta: -0.5
+theta: -1.5
 schedulers: {}
 theta_ablation:
   suites: [libero_spatial]
   tasks: [0, 1]
   init_states: [0, 1]
   latency_steps: [5]
-  thetas: [-0.20000000000000001, -0.34999999999999998, -0.5, -0.65000000000000002, -0.80000000000000004]
+  thetas: [-0.5, -1, -1.5, -2, -3]
