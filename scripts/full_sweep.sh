@@ -55,7 +55,9 @@ fi
 "$BIN" eval merge "$RUN" || exit 1
 gzip -9 -c "$RUN/episodes.jsonl" >"$REC/episodes.jsonl.gz.tmp" &&
   mv "$REC/episodes.jsonl.gz.tmp" "$REC/episodes.jsonl.gz"
-cp "$RUN/config.resolved.yaml" "$RUN/policy_fingerprints.yaml" "$RUN/run_info.jsonl" "$REC/"
+cp "$RUN/config.resolved.yaml" "$RUN/policy_fingerprints.yaml" "$REC/"
+# run_info.jsonl is written when an invocation ends by itself, not when the time limit kills it
+[ -f "$RUN/run_info.jsonl" ] && cp "$RUN/run_info.jsonl" "$REC/"
 "$BIN" report "$RUN" || exit 1
 rm -rf "$REC/plots"
 cp -r "$RUN"/report.md "$RUN"/table1.md "$RUN"/table1.csv "$RUN"/per_task.csv \
