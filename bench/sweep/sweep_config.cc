@@ -388,20 +388,24 @@ std::vector<SweepPoint> ExpandSweep(const SweepConfig& c) {
   return out;
 }
 
+namespace {
+// The whole of `text` as an int (no sign-only, blank or trailing characters).
+bool WholeInt(const std::string& text, int* out) {
+  try {
+    size_t used = 0;
+    *out = std::stoi(text, &used);
+    return used == text.size();
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+}  // namespace
+
 Shard ParseShard(const std::string& text) {
   Shard s;
   const size_t slash = text.find('/');
-  bool ok = slash != std::string::npos;
-  if (ok) {
-    try {
-      size_t a = 0, b = 0;
-      s.index = std::stoi(text.substr(0, slash), &a);
-      s.count = std::stoi(text.substr(slash + 1), &b);
-      ok = a == slash && b == text.size() - slash - 1;
-    } catch (const std::exception&) {
-      ok = false;
-    }
-  }
+  const bool ok = slash != std::string::npos && WholeInt(text.substr(0, slash), &s.index) &&
+                  WholeInt(text.substr(slash + 1), &s.count);
   FS_CHECK(ok && s.count >= 1 && s.index >= 0 && s.index < s.count, "--shard '", text,
            "': expected i/N with 0 <= i < N (e.g. 0/4)");
   return s;
@@ -411,21 +415,8 @@ InitRange ParseInitRange(const std::string& text) {
   InitRange r;
   if (text == "all") return r;
   const size_t colon = text.find(':');
-  bool ok = colon != std::string::npos && colon > 0;
-  if (ok) {
-    try {
-      size_t a = 0;
-      r.begin = std::stoi(text.substr(0, colon), &a);
-      ok = a == colon;
-      if (ok && colon + 1 < text.size()) {
-        size_t b = 0;
-        r.end = std::stoi(text.substr(colon + 1), &b);
-        ok = b == text.size() - colon - 1;
-      }
-    } catch (const std::exception&) {
-      ok = false;
-    }
-  }
+  const bool ok = colon != std::string::npos && WholeInt(text.substr(0, colon), &r.begin) &&
+                  (colon + 1 == text.size() || WholeInt(text.substr(colon + 1), &r.end));
   FS_CHECK(ok && r.begin >= 0 && r.begin < r.end, "--inits '", text,
            "': expected A:B with 0 <= A < B, A: or all (e.g. 0:4)");
   return r;
