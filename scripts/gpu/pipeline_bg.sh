@@ -56,10 +56,13 @@ train() {  # train RUN MINUTES CLI-WORDS...
 
 # FS_BC_INIT (a checkpoint directory in the carried tree, e.g. checkpoints/base_small) warm-starts
 # BC from an earlier session's export: device sessions are short, so training continues across
-# them (its normalisation statistics are kept, trainer.cc).
+# them (its normalisation statistics are kept, trainer.cc); FS_VLASH_INIT does the same for
+# VLASH. FS_BC_STEPS sets both runs' step count, so that the cosine schedule decays within
+# FS_BC_MIN instead of being cut at a high learning rate (~16 steps/s each on an H100).
 train bc_small "${FS_BC_MIN:-7}" bc --config configs/train/bc_small.yaml --set workers=7 \
-  ${FS_BC_INIT:+--set "init_from=$FS_BC_INIT"} &
-train vlash_small "${FS_BC_MIN:-7}" vlash --config configs/train/vlash_small.yaml --set workers=7 &
+  ${FS_BC_INIT:+--set "init_from=$FS_BC_INIT"} ${FS_BC_STEPS:+--set "steps=$FS_BC_STEPS"} &
+train vlash_small "${FS_BC_MIN:-7}" vlash --config configs/train/vlash_small.yaml --set workers=7 \
+  ${FS_VLASH_INIT:+--set "init_from=$FS_VLASH_INIT"} ${FS_BC_STEPS:+--set "steps=$FS_BC_STEPS"} &
 wait
 
 # The base model's sync success over every task (configs/sweeps/base_sync.yaml) on the CPU
