@@ -14,6 +14,7 @@
 
 #include "app/command.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/paths.h"
 
 #if defined(FORESIGHT_WITH_TRAIN)
@@ -69,12 +70,18 @@ void RunTrain(const char* mode, const TrainCliOptions& o) {
   ro.command_line = CommandLine(mode, o);
   ro.progress = !o.no_progress;
   ro.export_on_stop = o.export_on_stop;
+  InstallInterruptHandler();
+  ro.interrupt = &InterruptRequested();
   train::RunSummary s = train::Train(cfg, ro);
   std::printf("run %s (%s): steps %lld -> %lld of %lld, loss %.5f -> %.5f, %.1f samples/s%s\n",
               cfg.run.c_str(), train::TrainModeName(cfg.mode), static_cast<long long>(s.start_step),
               static_cast<long long>(s.end_step), static_cast<long long>(cfg.steps), s.first_loss,
               s.last_loss, s.samples_per_s,
               s.finished ? StrCat(", exported ", s.export_dir).c_str() : ", not finished");
+  if (s.interrupted) {
+    throw Interrupted(
+        StrCat("interrupted at step ", s.end_step, " (state saved); rerun with --resume"));
+  }
 }
 
 void AddTrainOptions(CLI::App* c, TrainCliOptions& o) {

@@ -5,6 +5,7 @@
 #include "app/command.h"
 #include "core/crash_report.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 
 int main(int argc, char** argv) {
   foresight::InstallCrashReport();
@@ -18,6 +19,9 @@ int main(int argc, char** argv) {
     if (root.get_subcommands().empty()) return foresight::app::RunDefaultJob();
   } catch (const CLI::ParseError& e) {
     return root.exit(e);
+  } catch (const foresight::Interrupted& e) {
+    std::fprintf(stderr, "foresight: %s\n", e.what());
+    return foresight::kInterruptedExitCode;
   } catch (const foresight::Error& e) {
     std::fprintf(stderr, "foresight: error: %s\n", e.what());
     return 1;

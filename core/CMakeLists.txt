@@ -11,6 +11,7 @@ add_library(foresight_core
   crash_report.cc
   hdf5_lock.cc
   image_io.cc
+  interrupt.cc
   paths.cc
   progress.cc
   yaml_fields.cc

@@ -7,10 +7,10 @@
 #
 # The records live in results/full/episodes.jsonl.gz (committed); the run directory
 # $FS_RUN_DIR (default /tmp/full) is unpacked from it when it has no records. Each call runs
-# for FS_SWEEP_S seconds (default 7200) and is then killed (SIGINT: every finished episode was
-# flushed, a half-written last line is dropped on resume, and the unfinished batch groups run
-# again next time, appending only their missing records), packs the
-# records back into results/full/ and writes the report of what is there (report.md, table1.*,
+# for FS_SWEEP_S seconds (default 7200) and is then interrupted (SIGINT: the batch groups in
+# flight finish and are recorded, run_info.jsonl marks the invocation "interrupted", and the
+# next call resumes after them; were it killed, a half-written last line would be dropped on
+# resume and unfinished groups run again), packs the records back into results/full/ and writes the report of what is there (report.md, table1.*,
 # per_task.csv, metrics.csv, plots/). Then: git add results/full && git commit.
 #   FS_JOBS      worker threads (default 2)
 #   FS_BLOCK     init states per block (default 4; keep it a multiple of the batch size)
@@ -56,7 +56,7 @@ fi
 gzip -9 -c "$RUN/episodes.jsonl" >"$REC/episodes.jsonl.gz.tmp" &&
   mv "$REC/episodes.jsonl.gz.tmp" "$REC/episodes.jsonl.gz"
 cp "$RUN/config.resolved.yaml" "$RUN/policy_fingerprints.yaml" "$REC/"
-# run_info.jsonl is written when an invocation ends by itself, not when the time limit kills it
+# run_info.jsonl: one line per invocation, an interrupted one included
 [ -f "$RUN/run_info.jsonl" ] && cp "$RUN/run_info.jsonl" "$REC/"
 "$BIN" report "$RUN" || exit 1
 rm -rf "$REC/plots"

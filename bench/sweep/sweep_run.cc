@@ -223,7 +223,12 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   std::mutex write_mu;
   std::atomic<size_t> next{0};
   std::atomic<long long> appended{0};
-  std::atomic<bool> stop{false};
+  std::atomic<bool> stop{false};         // a failure or the kill-like test hook
+  std::atomic<bool> interrupted{false};  // graceful: no new unit, in-flight ones finish
+  auto halted = [&] {
+    if (options.interrupt != nullptr && options.interrupt->load()) interrupted = true;
+    return stop || interrupted;
+  };
   std::exception_ptr error;
   std::atomic<long long> steps{0}, renders{0}, batch_calls{0}, batch_requests{0};
   std::unique_ptr<Progress> progress;
@@ -245,6 +250,9 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
       writer.Append(rec);
       const long long n = ++appended;
       if (options.stop_after_episodes >= 0 && n >= options.stop_after_episodes) stop = true;
+      if (options.interrupt_after_episodes >= 0 && n >= options.interrupt_after_episodes) {
+        interrupted = true;
+      }
     }
     if (progress) {
       progress->Advance(
@@ -260,7 +268,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
       auto pool = std::make_shared<PolicyPool>(config.policy, config.method_policies);
       if (config.batch == 1) {
         EpisodeRunner runner(pool, ropt);
-        for (size_t i = next++; i < todo.size() && !stop; i = next++) {
+        for (size_t i = next++; i < todo.size() && !halted(); i = next++) {
           run_point(runner, todo[i]->front());
         }
         add_counters(runner);
@@ -275,7 +283,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
       batcher.Run(
           [&] {
             const size_t i = next++;
-            if (stop || i >= todo.size()) return false;
+            if (halted() || i >= todo.size()) return false;
             unit = todo[i];
             return true;
           },
@@ -304,6 +312,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   sum.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   sum.episodes_per_hour = sum.wall_s > 0 ? sum.ran * 3600.0 / sum.wall_s : 0.0;
   sum.complete = sum.already_done + sum.ran == sum.total_points;
+  sum.interrupted = interrupted && !sum.complete;
 
   nlohmann::json info;
   info["time"] = UtcNow();
@@ -326,6 +335,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   info["episodes_per_hour"] = sum.episodes_per_hour;
   info["policy_steps"] = sum.steps;
   info["renders"] = sum.renders;
+  if (sum.interrupted) info["interrupted"] = true;
   if (config.batch > 1) {
     // Mean requests per batched policy call: how full the batches were.
     info["mean_batch"] = batch_calls > 0 ? static_cast<double>(batch_requests) / batch_calls : 0.0;

@@ -14,6 +14,7 @@
 #ifndef FORESIGHT_BENCH_SWEEP_SWEEP_RUN_H_
 #define FORESIGHT_BENCH_SWEEP_SWEEP_RUN_H_
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,12 @@ struct SweepOptions {
   // Test hook: stop after this many episodes were appended in this invocation (-1 = never),
   // leaving the directory exactly as a kill between two episodes would.
   int stop_after_episodes = -1;
+  // When it becomes true (core/interrupt.h's flag, for the CLI), no new work unit starts; the
+  // episodes in flight finish and are recorded, and run_info.jsonl says "interrupted". Null =
+  // never.
+  const std::atomic<bool>* interrupt = nullptr;
+  // Test hook: behave as if `interrupt` became true once this many episodes were appended.
+  int interrupt_after_episodes = -1;
 };
 
 struct SweepSummary {
@@ -43,7 +50,8 @@ struct SweepSummary {
   double episodes_per_hour = 0.0;  // ran / wall time
   long long steps = 0;             // policy steps run
   long long renders = 0;
-  bool complete = false;  // every point of the shard has a record
+  bool complete = false;     // every point of the shard has a record
+  bool interrupted = false;  // stopped early by SweepOptions::interrupt
 };
 
 // Runs (or resumes) the sweep. Throws foresight::Error on config problems or a failing episode

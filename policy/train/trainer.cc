@@ -462,6 +462,10 @@ RunSummary Trainer::Run() {
   for (; step < cfg_.steps; ++step) {
     if (opts_.stop_at_step > 0 && step >= opts_.stop_at_step) break;
     if (opts_.max_minutes > 0 && elapsed_s() > opts_.max_minutes * 60.0) break;
+    if (opts_.interrupt != nullptr && opts_.interrupt->load()) {
+      sum.interrupted = true;
+      break;
+    }
     Batch b = queue.Next();
     FS_CHECK(b.step == step, "batch order broken: got ", b.step, " for step ", step);
     const double lr = LearningRate(cfg_.optim, step, cfg_.steps);

@@ -6,6 +6,7 @@
 #ifndef FORESIGHT_POLICY_TRAIN_TRAINER_H_
 #define FORESIGHT_POLICY_TRAIN_TRAINER_H_
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -30,12 +31,16 @@ struct RunOptions {
   // On a time/step stop, also export the current (EMA) weights, so a time-boxed run always
   // leaves a usable checkpoint; its metadata records the steps done and planned.
   bool export_on_stop = false;
+  // When it becomes true (core/interrupt.h's flag, for the CLI): stop before the next step as a
+  // max_minutes stop does (state saved, export_on_stop honoured). Null = never.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct RunSummary {
   std::int64_t start_step = 0;
   std::int64_t end_step = 0;   // steps done when returning
   bool finished = false;       // end_step == steps and the checkpoint was exported
+  bool interrupted = false;    // stopped early by RunOptions::interrupt
   double last_loss = 0;        // mean loss of the last logged window
   double first_loss = 0;       // mean loss of the first logged window of this call
   double samples_per_s = 0;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -297,6 +298,42 @@ TEST(SweepResume, BatchedRunsFixedGroups) {
   // A run directory keeps its batch size: resuming with another is a changed config.
   EXPECT_THROW(RunSweep(LoadSweepConfig(root + "/c.yaml", {"batch=2"}), o), Error);
   EXPECT_THROW(LoadSweepConfig(root + "/c.yaml", {"batch=0"}), Error);
+}
+
+// An interrupt (the CLI's SIGINT flag) starts no new unit but lets the one in flight finish and
+// be recorded; run_info marks the invocation, and the resumed run equals an uninterrupted one.
+TEST(SweepResume, InterruptFinishesTheWorkInFlight) {
+  const std::string root = testing::TempDir("interrupt");
+  testing::WriteFile(root + "/c.yaml", kConfig);
+  const SweepConfig c3 = LoadSweepConfig(root + "/c.yaml", {"batch=3"});
+  const auto groups = BatchGroups(ExpandSweep(c3), 3, Shard{});
+  ASSERT_GT(groups.size(), 2u);
+  RunSweep(c3, Opts(root + "/plain", 1));
+
+  std::atomic<bool> flag{true};  // raised before the start: nothing runs
+  SweepOptions o = Opts(root + "/run", 1);
+  o.interrupt = &flag;
+  const SweepSummary a = RunSweep(c3, o);
+  EXPECT_EQ(a.ran, 0);
+  EXPECT_TRUE(a.interrupted);
+  flag = false;
+  o.interrupt_after_episodes = 1;  // raised when the first group's first episode is recorded
+  const SweepSummary b = RunSweep(c3, o);
+  EXPECT_EQ(b.ran, static_cast<long long>(groups[0].size()));
+  EXPECT_TRUE(b.interrupted);
+  EXPECT_FALSE(b.complete);
+  o.interrupt_after_episodes = -1;
+  const SweepSummary d = RunSweep(c3, o);
+  EXPECT_TRUE(d.complete);
+  EXPECT_FALSE(d.interrupted);
+  EXPECT_EQ(Lines(root + "/run"), Lines(root + "/plain"));
+
+  std::ifstream info(root + "/run/run_info.jsonl");
+  std::vector<bool> marked;
+  for (std::string line; std::getline(info, line);) {
+    marked.push_back(nlohmann::json::parse(line).value("interrupted", false));
+  }
+  EXPECT_EQ(marked, (std::vector<bool>{true, true, false}));
 }
 
 // --inits runs a sweep coarse-to-fine: ranges that cover every init state add up to the whole
