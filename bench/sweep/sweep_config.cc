@@ -422,6 +422,11 @@ InitRange ParseInitRange(const std::string& text) {
   return r;
 }
 
+std::string InitRange::ToString() const {
+  if (IsAll()) return "all";
+  return StrCat(begin, ":", end == std::numeric_limits<int>::max() ? "" : std::to_string(end));
+}
+
 std::vector<SweepPoint> ShardPoints(const std::vector<SweepPoint>& points, const Shard& s) {
   std::vector<SweepPoint> out;
   for (size_t i = static_cast<size_t>(s.index); i < points.size();

@@ -138,6 +138,8 @@ struct InitRange {
   int end = std::numeric_limits<int>::max();
   bool Contains(int init) const { return init >= begin && init < end; }
   bool IsAll() const { return begin == 0 && end == std::numeric_limits<int>::max(); }
+  // The text ParseInitRange reads back: "all", "A:" or "A:B".
+  std::string ToString() const;
 };
 // "A:B" (A < B), "A:" (from A on) or "all". Throws Error naming the text.
 InitRange ParseInitRange(const std::string& text);

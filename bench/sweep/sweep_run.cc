@@ -322,10 +322,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   info["batch"] = config.batch;
   info["shard"] = StrCat(options.shard.index, "/", options.shard.count);
   if (!options.inits.IsAll()) {
-    info["inits"] = StrCat(options.inits.begin, ":",
-                           options.inits.end == std::numeric_limits<int>::max()
-                               ? std::string()
-                               : std::to_string(options.inits.end));
+    info["inits"] = options.inits.ToString();
   }
   info["policy"] = config.policy.name;
   info["points"] = sum.total_points;

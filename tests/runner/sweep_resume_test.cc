@@ -372,6 +372,7 @@ TEST(SweepResume, InitRangesPartitionTheSweep) {
   EXPECT_EQ(ParseInitRange("3:7").end, 7);
   EXPECT_TRUE(ParseInitRange("all").IsAll());
   EXPECT_TRUE(ParseInitRange("5:").Contains(1000));
+  for (const char* text : {"all", "5:", "3:7"}) EXPECT_EQ(ParseInitRange(text).ToString(), text);
   for (const char* bad : {"4:4", "5:2", ":3", "-1:2", "a:b", "3", "1:2x"}) {
     try {
       ParseInitRange(bad);
