@@ -9,6 +9,9 @@
 //     device      cpu (default), cuda or cuda:N: on a GPU, run the sweep with `batch` > 1 so
 //                 that parallel environments share one forward
 //     dtype       fp32 (default) or bf16
+//     future      predicted (default): the correction module's future tokens; current:
+//                 reducer(H_t) of the observation itself, foresight without future correction
+//                 (an ablation; Pi05Policy::FutureSource)
 #include <filesystem>
 #include <string>
 
@@ -27,7 +30,7 @@ namespace foresight::app {
 namespace {
 
 std::unique_ptr<Policy> MakePi05FromCheckpoint(const YamlFields& f) {
-  f.RejectUnknown({"checkpoint", "threads", "device", "dtype"});
+  f.RejectUnknown({"checkpoint", "threads", "device", "dtype", "future"});
   const std::string dir = f.Get<std::string>("checkpoint");
   const int threads = f.Get<int>("threads", 1);
   FS_CHECK(threads >= 1, f.Where("threads"), ": must be >= 1, got ", threads);
@@ -35,11 +38,21 @@ std::unique_ptr<Policy> MakePi05FromCheckpoint(const YamlFields& f) {
   const pi05::DeviceOptions dev = pi05::ParseDeviceOptions(f.Get<std::string>("device", "cpu"),
                                                            f.Get<std::string>("dtype", "fp32"),
                                                            f.Where("device"), f.Where("dtype"));
+  const std::string future = f.Get<std::string>("future", "predicted");
+  FS_CHECK(future == "predicted" || future == "current", f.Where("future"),
+           ": expected predicted or current, got '", future, "'");
+  std::unique_ptr<pi05::Pi05Policy> policy;
   try {
-    return train::LoadTrainedPolicy(RepoPath(dir), dev);
+    policy = train::LoadTrainedPolicy(RepoPath(dir), dev);
   } catch (const Error& e) {
     throw Error(StrCat(f.Where("checkpoint"), ": ", e.what()));
   }
+  if (future == "current") {
+    FS_CHECK(policy->capabilities().future_correction, f.Where("future"),
+             ": 'current' needs a checkpoint with a correction module (", dir, " has none)");
+    policy->set_future_source(pi05::Pi05Policy::FutureSource::kCurrent);
+  }
+  return policy;
 }
 
 // The checkpoint's weight and statistics files. A delta checkpoint's metadata pins its base's

@@ -351,9 +351,13 @@ std::vector<FuturePrediction> Pi05Policy::PredictFutureBatch(
     hidden.push_back(AsPi05(*prefixes[b]).cache.hidden);
   }
   torch::InferenceMode guard;
-  correction::FutureOutput out = correction_->forward(
-      n > 1 ? torch::cat(hidden, 0) : hidden[0], torch::cat(states, 0).to(dev_.device),
-      actions.to(dev_.device), mask.to(dev_.device), delta.to(dev_.device));
+  const torch::Tensor all_hidden = n > 1 ? torch::cat(hidden, 0) : hidden[0];
+  correction::FutureOutput out =
+      correction_->forward(all_hidden, torch::cat(states, 0).to(dev_.device),
+                           actions.to(dev_.device), mask.to(dev_.device), delta.to(dev_.device));
+  if (future_source_ == FutureSource::kCurrent) {
+    out.mu = correction_->token_reducer->forward(all_hidden).to(out.mu.scalar_type());
+  }
   torch::Tensor conf = correction::Confidence(out.logvar).to(torch::kCPU, torch::kDouble);
   for (int64_t b = 0; b < n; ++b) {
     FuturePrediction pred;

@@ -86,6 +86,14 @@ class Pi05Policy : public Policy {
   Pi05Model& model() { return model_; }
   const DeviceOptions& device_options() const { return dev_; }
 
+  // What PredictFuture hands the expert: the correction module's prediction of
+  // reducer(H_{t+Delta}) (kPredicted, default), or reducer(H_t) of the observation itself
+  // (kCurrent): the "no change" predictor, i.e. foresight without future correction, the
+  // ablation that separates what the module buys from what the reducer-conditioned expert
+  // does. The confidence comes from the module either way.
+  enum class FutureSource { kPredicted, kCurrent };
+  void set_future_source(FutureSource s) { future_source_ = s; }
+
  private:
   Pi05Model model_;
   correction::FutureCorrection correction_;
@@ -94,6 +102,7 @@ class Pi05Policy : public Policy {
   std::vector<ActionChunk> DenoiseGroup(const std::vector<const PrefixState*>& prefixes,
                                         const std::vector<const DenoiseRequest*>& requests);
 
+  FutureSource future_source_ = FutureSource::kPredicted;
   DeviceOptions dev_;
   std::unique_ptr<engine::Pi05Engine> engine_;  // only with dev_.engine.path == kOptimized
 };

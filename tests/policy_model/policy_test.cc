@@ -87,6 +87,25 @@ TEST(Pi05PolicyTest, FutureTokensAndGuidance) {
   EXPECT_THROW(policy->PredictFuture(*prefix, Obs().proprio, too_long), Error);
 }
 
+// FutureSource::kCurrent ("no change"): the tokens are reducer(H_t), the same whatever the
+// committed actions, while the module's prediction depends on them.
+TEST(Pi05PolicyTest, CurrentFutureSourceIgnoresTheCommittedActions) {
+  auto policy = TinyPolicy();
+  auto prefix = policy->EncodePrefix(Obs(), "pick");
+  ActionChunk few(2, NoOpAction()), many(6, Action{0.3, -0.2, 0.1, 0, 0, 0, 1});
+  auto mu = [&](const ActionChunk& c) {
+    FuturePrediction fp = policy->PredictFuture(*prefix, Obs().proprio, c);
+    return static_cast<const Pi05FutureTokens&>(*fp.tokens).mu.clone();
+  };
+  const torch::Tensor pred_few = mu(few), pred_many = mu(many);
+  EXPECT_FALSE(torch::equal(pred_few, pred_many));
+  policy->set_future_source(Pi05Policy::FutureSource::kCurrent);
+  const torch::Tensor cur_few = mu(few), cur_many = mu(many);
+  EXPECT_TRUE(torch::equal(cur_few, cur_many));
+  EXPECT_FALSE(torch::equal(cur_few, pred_few));
+  EXPECT_EQ(cur_few.sizes(), pred_few.sizes());
+}
+
 TEST(Pi05PolicyTest, StateConditioning) {
   auto policy = TinyPolicy(/*state=*/true);
   EXPECT_TRUE(policy->capabilities().state_conditioning);
