@@ -2,8 +2,8 @@
 #   foresight eval --config /work/main/results/ablation_no_correction/config.resolved.yaml
 # source config: /work/main/configs/sweeps/ablation_no_correction.yaml
 # git revision: 42cddc2c398c-dirty
-# machine: vm, 2 cores, Linux 6.18.44-fc-v1607 x86_64, OpenBLAS Haswell
-# started: 2026-12-15T03:57:38Z
+# machine: vm, 2 cores, Linux 6.18.44-fc-v1607 x86_64, OpenBLAS SkylakeX
+# started: 2026-12-15T04:06:03Z
 name: ablation_no_correction
 seed: 0
 control_hz: 20
