@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -41,6 +42,16 @@ TEST_F(TrainTest, ResumeEqualsUninterruptedBitwise) {
   RunSummary a = Train(cfg, *source_, first);
   EXPECT_FALSE(a.finished);
   EXPECT_EQ(a.end_step, 7);
+  // An interrupt (the CLI's SIGINT flag) stops before the next step and saves the same state.
+  std::atomic<bool> interrupt{true};
+  RunOptions stopped = Opts("split");
+  stopped.resume = true;
+  stopped.interrupt = &interrupt;
+  RunSummary i = Train(cfg, *source_, stopped);
+  EXPECT_TRUE(i.interrupted);
+  EXPECT_FALSE(i.finished);
+  EXPECT_EQ(i.start_step, 7);
+  EXPECT_EQ(i.end_step, 7);
   RunOptions second = Opts("split");
   second.resume = true;
   RunSummary b = Train(cfg, *source_, second);
