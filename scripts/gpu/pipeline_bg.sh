@@ -9,6 +9,10 @@
 # tasks), so a short budget wants fewer demos per task over all 40 tasks, not 50 over a few.
 # Each training stage runs with --export-on-stop, so a stage cut by its limit still leaves its
 # checkpoint.
+# FS_BASE (a checkpoint directory in the carried tree, e.g. checkpoints/base_small) skips BC,
+# VLASH and the base's sync eval and trains the correction stages on that base; FS_C1_INIT
+# (default: the base) starts stage 1 elsewhere, e.g. checkpoints/foresight_small to continue
+# its reducer and expert, and FS_C1_STEPS sizes stage 1's cosine schedule.
 set -uo pipefail
 source scripts/gpu/env.sh
 STATE=/tmp/fspipe
@@ -59,11 +63,14 @@ train() {  # train RUN MINUTES CLI-WORDS...
 # them (its normalisation statistics are kept, trainer.cc); FS_VLASH_INIT does the same for
 # VLASH. FS_BC_STEPS sets both runs' step count, so that the cosine schedule decays within
 # FS_BC_MIN instead of being cut at a high learning rate (~16 steps/s each on an H100).
-train bc_small "${FS_BC_MIN:-7}" bc --config configs/train/bc_small.yaml --set workers=7 \
-  ${FS_BC_INIT:+--set "init_from=$FS_BC_INIT"} ${FS_BC_STEPS:+--set "steps=$FS_BC_STEPS"} &
-train vlash_small "${FS_BC_MIN:-7}" vlash --config configs/train/vlash_small.yaml --set workers=7 \
-  ${FS_VLASH_INIT:+--set "init_from=$FS_VLASH_INIT"} ${FS_BC_STEPS:+--set "steps=$FS_BC_STEPS"} &
-wait
+if [ -z "${FS_BASE:-}" ]; then
+  train bc_small "${FS_BC_MIN:-7}" bc --config configs/train/bc_small.yaml --set workers=7 \
+    ${FS_BC_INIT:+--set "init_from=$FS_BC_INIT"} ${FS_BC_STEPS:+--set "steps=$FS_BC_STEPS"} &
+  train vlash_small "${FS_BC_MIN:-7}" vlash --config configs/train/vlash_small.yaml --set workers=7 \
+    ${FS_VLASH_INIT:+--set "init_from=$FS_VLASH_INIT"} ${FS_BC_STEPS:+--set "steps=$FS_BC_STEPS"} &
+  wait
+fi
+BASE="${FS_BASE:-$RUNS/bc_small/checkpoint}"
 
 # The base model's sync success over every task (configs/sweeps/base_sync.yaml) on the CPU
 # cores, beside the correction stages on the GPU. Cut by FS_SYNC_S, it keeps the finished
@@ -74,7 +81,7 @@ sync_eval() {  # one process per shard, as the demos (threads rendering in one p
   for i in $(seq 0 $((n - 1))); do
     timeout "${FS_SYNC_S:-420}" "$FS" eval --config configs/sweeps/base_sync.yaml \
       --set "init_states=${FS_SYNC_INITS:-10}" --jobs 1 --shard "$i/$n" --no-report \
-      --set "policy={name: pi05, config: {checkpoint: $RUNS/bc_small/checkpoint}}" \
+      --set "policy={name: pi05, config: {checkpoint: $BASE}}" \
       --out "$STATE/base_sync" >"$STATE/sync.$i.log" 2>&1 &
   done
   wait
@@ -87,12 +94,12 @@ sync_eval() {  # one process per shard, as the demos (threads rendering in one p
 }
 [ "${FS_SYNC_INITS:-10}" -gt 0 ] && [ -f "$STATE/bc_small.done" ] && sync_eval &
 train correction1_small "${FS_C1_MIN:-3}" correction --stage 1 \
-  --config configs/train/correction_stage1.yaml --set "init_from=$RUNS/bc_small/checkpoint" \
-  --set "export_base=$RUNS/bc_small/checkpoint"
+  --config configs/train/correction_stage1.yaml --set "init_from=${FS_C1_INIT:-$BASE}" \
+  --set "export_base=$BASE" ${FS_C1_STEPS:+--set "steps=$FS_C1_STEPS"}
 train correction2_small "${FS_C2_MIN:-3}" correction --stage 2 \
   --config configs/train/correction_stage2.yaml \
   --set "init_from=$RUNS/correction1_small/checkpoint" \
-  --set "export_base=$RUNS/bc_small/checkpoint"
+  --set "export_base=$BASE"
 stamp "eval-correction"
 [ "${FS_EVAL_S:-120}" -gt 0 ] && timeout "${FS_EVAL_S:-120}" "$FS" train eval-correction --config configs/train/correction_stage2.yaml \
   --set "data.paths=[$DATA]" --checkpoint "$RUNS/correction2_small/checkpoint" \
