@@ -78,6 +78,10 @@ void RunTrain(const char* mode, const TrainCliOptions& o) {
               static_cast<long long>(s.end_step), static_cast<long long>(cfg.steps), s.first_loss,
               s.last_loss, s.samples_per_s,
               s.finished ? StrCat(", exported ", s.export_dir).c_str() : ", not finished");
+  if (cfg.mode == train::TrainMode::kCorrectionStage1) {
+    std::printf("future-token use (loss with stale reducer(H_t) minus true, last window): %+.5f\n",
+                s.last_aux);
+  }
   if (s.interrupted) {
     throw Interrupted(
         StrCat("interrupted at step ", s.end_step, " (state saved); rerun with --resume"));

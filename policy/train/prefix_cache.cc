@@ -99,6 +99,12 @@ torch::Tensor PrefixFrameCache::FutureHidden(const std::vector<SampleAlignment>&
   return hidden_.index_select(0, Index(samples, true)).to(device).to(torch::kFloat);
 }
 
+torch::Tensor PrefixFrameCache::CurrentHidden(const std::vector<SampleAlignment>& samples,
+                                              torch::Device device) const {
+  FS_CHECK(hidden_.defined(), "PrefixFrameCache: built without hidden states");
+  return hidden_.index_select(0, Index(samples, false)).to(device).to(torch::kFloat);
+}
+
 std::int64_t PrefixFrameCache::bytes() const {
   std::int64_t b = 0;
   auto add = [&b](const torch::Tensor& t) {

@@ -36,6 +36,9 @@ class PrefixFrameCache {
   // The final hidden states [B, Tp, W] (fp32) of the samples' future frames (t + delta).
   torch::Tensor FutureHidden(const std::vector<SampleAlignment>& samples,
                              torch::Device device) const;
+  // The same for the samples' own (stale) image frames.
+  torch::Tensor CurrentHidden(const std::vector<SampleAlignment>& samples,
+                              torch::Device device) const;
 
   std::int64_t frames() const { return valid_.defined() ? valid_.size(0) : 0; }
   std::int64_t bytes() const;

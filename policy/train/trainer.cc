@@ -286,12 +286,27 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
     }
     cond.future = corr_->token_reducer->forward(h_f);
   }
-  torch::Tensor loss = cfg_.cache_prefix
-                           ? model_->FlowMatchingLoss(prefix_cache_.Rows(b.samples, device_),
-                                                      actions, noise, t, cond, mask)
-                           : model_->FlowMatchingLoss(BatchPrefix(b, mcfg_, device_, false),
-                                                      actions, noise, t, cond, mask);
-  return {loss.to(torch::kFloat32), torch::Tensor()};
+  auto flow_loss = [&](const pi05::SuffixConditioning& c) {
+    return cfg_.cache_prefix ? model_->FlowMatchingLoss(prefix_cache_.Rows(b.samples, device_),
+                                                        actions, noise, t, c, mask)
+                             : model_->FlowMatchingLoss(BatchPrefix(b, mcfg_, device_, false),
+                                                        actions, noise, t, c, mask);
+  };
+  torch::Tensor loss = flow_loss(cond);
+  torch::Tensor aux;
+  if (cfg_.mode == TrainMode::kCorrectionStage1 && (step + 1) % cfg_.log_every == 0) {
+    // On logged steps: the same loss (same noise and times) with reducer(H_t) of the stale frame
+    // in place of reducer(H_{t+delta}). aux = stale - true is how much the expert reads the
+    // future tokens; near 0 it ignores them and can only predict a chunk averaged over delta.
+    torch::NoGradGuard ng;
+    torch::Tensor h_t = cfg_.cache_prefix
+                            ? prefix_cache_.CurrentHidden(b.samples, device_)
+                            : model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, false)).hidden;
+    pi05::SuffixConditioning stale = cond;
+    stale.future = corr_->token_reducer->forward(h_t);
+    aux = (flow_loss(stale) - loss.detach()).to(torch::kFloat32);
+  }
+  return {loss.to(torch::kFloat32), aux};
 }
 
 void Trainer::UpdateEma(std::int64_t step) {
@@ -455,7 +470,7 @@ RunSummary Trainer::Run() {
     bar = std::make_unique<Progress>(StrCat("train ", TrainModeName(cfg_.mode)), cfg_.steps, start);
   BatchQueue queue(*maker_, start, cfg_.steps, cfg_.workers, cfg_.prefetch_batches);
   double win_loss = 0, win_aux = 0, win_gn = 0;
-  int win_n = 0;
+  int win_n = 0, win_aux_n = 0;  // aux: every step in stage 2, logged steps only in stage 1
   bool first_window = true;
   auto win_t0 = std::chrono::steady_clock::now();
   std::int64_t step = start;
@@ -485,7 +500,10 @@ RunSummary Trainer::Run() {
     opt_->step();
     UpdateEma(step);
     win_loss += lv;
-    win_aux += aux.defined() ? aux.item<double>() : 0.0;
+    if (aux.defined()) {
+      win_aux += aux.item<double>();
+      ++win_aux_n;
+    }
     win_gn += gn;
     ++win_n;
     const bool last = step + 1 == cfg_.steps;
@@ -494,14 +512,15 @@ RunSummary Trainer::Run() {
           std::chrono::duration<double>(std::chrono::steady_clock::now() - win_t0).count();
       const double sps = win_n * cfg_.batch_size / std::max(dt, 1e-9);
       log << step + 1 << "," << win_loss / win_n << "," << lr << "," << win_gn / win_n << "," << sps
-          << "," << win_aux / win_n << "\n";
+          << "," << (win_aux_n > 0 ? win_aux / win_aux_n : 0.0) << "\n";
       log.flush();
       if (first_window) sum.first_loss = win_loss / win_n;
       first_window = false;
       sum.last_loss = win_loss / win_n;
+      sum.last_aux = win_aux_n > 0 ? win_aux / win_aux_n : 0.0;
       sum.samples_per_s = sps;
       win_loss = win_aux = win_gn = 0;
-      win_n = 0;
+      win_n = win_aux_n = 0;
       win_t0 = std::chrono::steady_clock::now();
     }
     if (bar) {

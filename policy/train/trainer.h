@@ -43,6 +43,10 @@ struct RunSummary {
   bool interrupted = false;    // stopped early by RunOptions::interrupt
   double last_loss = 0;        // mean loss of the last logged window
   double first_loss = 0;       // mean loss of the first logged window of this call
+  // Mean aux of the last logged window (log.csv's aux column): stage 2's L_pred; stage 1's
+  // loss with stale future tokens reducer(H_t) minus the loss with reducer(H_{t+delta}),
+  // measured on logged steps (near 0: the expert ignores the future tokens); else 0.
+  double last_aux = 0;
   double samples_per_s = 0;
   std::string export_dir;
 };

@@ -65,6 +65,10 @@ TEST_F(PrefixCacheTest, CachedLossEqualsJointLoss) {
   // fp16 storage: the cached hidden states are the true ones to half precision.
   torch::Tensor h_c = cache.FutureHidden(b.samples, torch::kCPU);
   EXPECT_LT((h_c - h_f).abs().max().item<double>(), 2e-3 * (1 + h_f.abs().max().item<double>()));
+  torch::Tensor h_t = model->EncodePrefix(BatchPrefix(b, mcfg, torch::kCPU, false)).hidden;
+  torch::Tensor h_tc = cache.CurrentHidden(b.samples, torch::kCPU);
+  EXPECT_LT((h_tc - h_t).abs().max().item<double>(), 2e-3 * (1 + h_t.abs().max().item<double>()));
+  EXPECT_GT((h_tc - h_c).abs().max().item<double>(), 1e-2);  // another frame than t + delta
   torch::Tensor proj = torch::randn({mcfg.vlm.width, mcfg.expert.width}) * 0.1;
   pi05::SuffixConditioning cond;
   cond.future = h_f.narrow(1, 0, 4).matmul(proj);

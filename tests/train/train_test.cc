@@ -118,8 +118,14 @@ TEST_F(TrainTest, CorrectionStagesTrainAndEvaluate) {
   TrainConfig bc = Config({"steps=4"});
   Train(bc, *source_, Opts("bc"));
   const std::string bc_dir = (dir_ / "bc/checkpoint").string();
-  TrainConfig s1 = Config({"mode=correction1", "steps=4", "init_from=" + bc_dir});
-  EXPECT_TRUE(Train(s1, *source_, Opts("s1")).finished);
+  TrainConfig s1 = Config({"mode=correction1", "steps=4", "init_from=" + bc_dir, "log_every=2"});
+  RunSummary r1 = Train(s1, *source_, Opts("s1"));
+  EXPECT_TRUE(r1.finished);
+  // The aux column (stale-token loss minus true loss) is logged at the logged steps. On this
+  // tiny BC-initialised model the future tokens barely move the loss (below fp32 resolution
+  // here), which is what the column is there to show on real runs.
+  EXPECT_TRUE(std::isfinite(r1.last_aux));
+  EXPECT_LT(std::abs(r1.last_aux), 0.1 * r1.last_loss);
   const std::string s1_dir = (dir_ / "s1/checkpoint").string();
   ASSERT_TRUE(fs::exists(s1_dir + "/correction.safetensors"));
   TrainConfig s2 = Config(
