@@ -10,7 +10,6 @@
 #include "bench/sweep/realtime_compare.h"
 #include "bench/sweep/sweep_run.h"
 #include "core/error.h"
-#include "core/interrupt.h"
 #include "core/paths.h"
 
 namespace foresight::app {
@@ -57,8 +56,7 @@ void RunEval(const EvalArgs& a) {
   o.jobs = a.jobs;
   o.shard = ParseShard(a.shard);
   o.inits = ParseInitRange(a.inits);
-  InstallInterruptHandler();
-  o.interrupt = &InterruptRequested();
+  StopOnInterrupt(&o);
   const SweepSummary s = RunSweep(config, o);
   const std::string scope =
       o.inits.IsAll() ? "this shard" : StrCat("this shard's --inits ", a.inits);
@@ -67,10 +65,7 @@ void RunEval(const EvalArgs& a) {
       "episodes/hour -> %s\n",
       s.ran, s.already_done, s.total_points, scope.c_str(), s.wall_s, s.episodes_per_hour,
       s.log_path.c_str());
-  if (s.interrupted) {
-    throw Interrupted(StrCat("interrupted after ", s.already_done + s.ran, " of ", s.total_points,
-                             " episodes (all recorded); run the same command again to resume"));
-  }
+  ThrowIfInterrupted(s, "run the same command again to resume");
   if (o.shard.count > 1) {
     std::printf("shard %d/%d %s; when all shards are done: foresight eval merge %s\n",
                 o.shard.index, o.shard.count, s.complete ? "complete" : "INCOMPLETE",

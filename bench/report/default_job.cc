@@ -6,7 +6,6 @@
 
 #include "bench/report/report.h"
 #include "bench/sweep/sweep_run.h"
-#include "core/interrupt.h"
 #include "core/paths.h"
 
 namespace foresight {
@@ -19,15 +18,11 @@ int RunDefaultEvaluation() {
   std::printf("default job: sweep '%s' (configs/sweeps/default.yaml), %d workers -> %s\n",
               config.name.c_str(), opts.jobs, opts.out_dir.c_str());
   std::fflush(stdout);
-  InstallInterruptHandler();
-  opts.interrupt = &InterruptRequested();
+  StopOnInterrupt(&opts);
   const SweepSummary s = RunSweep(config, opts);
   std::printf("%lld episodes (%lld resumed) in %.1f s, %.0f episodes/hour -> %s\n", s.ran,
               s.already_done, s.wall_s, s.episodes_per_hour, s.out_dir.c_str());
-  if (s.interrupted) {
-    throw Interrupted(StrCat("interrupted after ", s.already_done + s.ran, " of ", s.total_points,
-                             " episodes (all recorded); run `foresight` again to resume"));
-  }
+  ThrowIfInterrupted(s, "run `foresight` again to resume");
   const ReportOutputs r = WriteReport(s.out_dir);
   std::printf("\n%s\n", r.table_markdown.c_str());
   for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());

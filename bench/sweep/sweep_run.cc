@@ -24,6 +24,7 @@
 #include "bench/runner/policy_batcher.h"
 #include "bench/runner/policy_pool.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "core/paths.h"
 #include "core/progress.h"
 
@@ -373,6 +374,17 @@ MergeSummary MergeRun(const std::string& dir) {
   for (const auto& r : records) found += order.count(EpisodeKey(r));
   m.missing = m.expected > 0 ? m.expected - found : 0;
   return m;
+}
+
+void StopOnInterrupt(SweepOptions* options) {
+  InstallInterruptHandler();
+  options->interrupt = &InterruptRequested();
+}
+
+void ThrowIfInterrupted(const SweepSummary& summary, const std::string& how_to_resume) {
+  if (!summary.interrupted) return;
+  throw Interrupted(StrCat("interrupted after ", summary.already_done + summary.ran, " of ",
+                           summary.total_points, " episodes (all recorded); ", how_to_resume));
 }
 
 }  // namespace foresight

@@ -58,6 +58,13 @@ struct SweepSummary {
 // (records written so far stay valid).
 SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options);
 
+// For a command-line sweep: installs core/interrupt.h's Ctrl-C handler and points
+// options->interrupt at its flag.
+void StopOnInterrupt(SweepOptions* options);
+// Throws Interrupted ("interrupted after N of M episodes (all recorded); <how_to_resume>") when
+// the sweep stopped early; returns otherwise.
+void ThrowIfInterrupted(const SweepSummary& summary, const std::string& how_to_resume);
+
 // The JSONL file of a shard inside `dir`.
 std::string ShardLogPath(const std::string& dir, const Shard& shard);
 

@@ -156,13 +156,21 @@ FutureOutput FutureCorrectionImpl::forward(const torch::Tensor& hidden,
                                            const torch::Tensor& actions,
                                            const torch::Tensor& action_mask,
                                            const torch::Tensor& delta) {
+  return FromReduced(token_reducer->forward(hidden), proprio, actions, action_mask, delta);
+}
+
+FutureOutput FutureCorrectionImpl::FromReduced(const torch::Tensor& c_t,
+                                               const torch::Tensor& proprio,
+                                               const torch::Tensor& actions,
+                                               const torch::Tensor& action_mask,
+                                               const torch::Tensor& delta) {
   const auto dtype = future_head->mean_head->weight.scalar_type();
-  torch::Tensor c_t = token_reducer->forward(hidden);
+  torch::Tensor c = c_t.to(dtype);
   torch::Tensor a = action_encoder->forward(actions, action_mask);
   torch::Tensor p = proprio_encoder->forward(proprio.to(dtype));
   torch::Tensor d = time_encoder->forward(DeltaFeatures(delta, cfg.time_fourier_dim).to(dtype));
-  auto [mu, logvar] = future_head->forward(c_t, torch::cat({a, p, d}, -1));
-  return {mu, logvar};
+  auto [mu, logvar] = future_head->forward(c, torch::cat({a, p, d}, -1));
+  return {mu, logvar, c};
 }
 
 torch::Tensor FutureCorrectionImpl::Target(const torch::Tensor& future_hidden) {

@@ -99,8 +99,9 @@ class FutureHeadImpl : public torch::nn::Module {
 TORCH_MODULE(FutureHead);
 
 struct FutureOutput {
-  torch::Tensor mu;      // [B, T', D]
-  torch::Tensor logvar;  // [B, T', D], in [-clip, clip]
+  torch::Tensor mu;       // [B, T', D]
+  torch::Tensor logvar;   // [B, T', D], in [-clip, clip]
+  torch::Tensor current;  // [B, T', D] c_t = reducer(H_t): the "no change" prediction
 };
 
 class FutureCorrectionImpl : public torch::nn::Module {
@@ -114,6 +115,11 @@ class FutureCorrectionImpl : public torch::nn::Module {
   FutureOutput forward(const torch::Tensor& hidden, const torch::Tensor& proprio,
                        const torch::Tensor& actions, const torch::Tensor& action_mask,
                        const torch::Tensor& delta);
+  // forward() after its reducer call, from c_t = reducer(H_t) [B, T', D] (a training cache of
+  // reduced tokens skips the VLM's hidden states).
+  FutureOutput FromReduced(const torch::Tensor& c_t, const torch::Tensor& proprio,
+                           const torch::Tensor& actions, const torch::Tensor& action_mask,
+                           const torch::Tensor& delta);
   // The regression target for training: reducer(H_{t+delta}) under no-grad.
   torch::Tensor Target(const torch::Tensor& future_hidden);
   void InitParameters(std::uint64_t seed, double std, bool faithful);

@@ -74,21 +74,6 @@ pi05::PrefixInputs BatchPrefix(const Batch& b, const pi05::Pi05Config& cfg, torc
   return in;
 }
 
-correction::FutureOutput CorrectionFromReduced(correction::FutureCorrectionImpl& m,
-                                               const torch::Tensor& c_t,
-                                               const torch::Tensor& proprio,
-                                               const torch::Tensor& actions,
-                                               const torch::Tensor& action_mask,
-                                               const torch::Tensor& delta) {
-  const auto dtype = m.future_head->mean_head->weight.scalar_type();
-  torch::Tensor a = m.action_encoder->forward(actions, action_mask);
-  torch::Tensor p = m.proprio_encoder->forward(proprio.to(dtype));
-  torch::Tensor d =
-      m.time_encoder->forward(correction::DeltaFeatures(delta, m.cfg.time_fourier_dim).to(dtype));
-  auto [mu, logvar] = m.future_head->forward(c_t.to(dtype), torch::cat({a, p, d}, -1));
-  return {mu, logvar};
-}
-
 torch::Tensor ReducedCache::Rows(const std::vector<SampleAlignment>& samples, bool future,
                                  torch::Device device) const {
   std::vector<std::int64_t> idx;

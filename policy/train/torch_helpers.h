@@ -41,15 +41,6 @@ torch::Tensor ToBoolTensor(const std::vector<std::uint8_t>& v, at::IntArrayRef s
 pi05::PrefixInputs BatchPrefix(const Batch& b, const pi05::Pi05Config& cfg, torch::Device device,
                                bool future);
 
-// The correction module's forward from already reduced tokens c_t = reducer(H_t) [B, T', D]
-// (identical to FutureCorrectionImpl::forward after its reducer call; tested).
-correction::FutureOutput CorrectionFromReduced(correction::FutureCorrectionImpl& m,
-                                               const torch::Tensor& c_t,
-                                               const torch::Tensor& proprio,
-                                               const torch::Tensor& actions,
-                                               const torch::Tensor& action_mask,
-                                               const torch::Tensor& delta);
-
 // Every frame (episode, t) of `episodes` in order; offsets[e] (sized to the source, -1 for
 // episodes not listed) is the index of episode e's frame 0. The row layout of the caches.
 std::vector<std::pair<int, int>> CacheFrames(const DemoSource& source,

@@ -246,7 +246,7 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
     if (use_cache_) {
       torch::Tensor c_t = cache_.Rows(b.samples, false, device_);
       target = cache_.Rows(b.samples, true, device_);
-      out = CorrectionFromReduced(*corr_, c_t, proprio, committed, cmask, delta);
+      out = corr_->FromReduced(c_t, proprio, committed, cmask, delta);
     } else {
       torch::Tensor h_t, h_f;
       {
@@ -298,6 +298,9 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
     // On logged steps: the same loss (same noise and times) with reducer(H_t) of the stale frame
     // in place of reducer(H_{t+delta}). aux = stale - true is how much the expert reads the
     // future tokens; near 0 it ignores them and can only predict a chunk averaged over delta.
+    // Without cache_prefix this costs two more VLM forwards on logged steps only: the joint
+    // forward of future_mask: jetson_pi lets the prefix attend to the future tokens, so the
+    // prefix cannot be shared between the two losses.
     torch::NoGradGuard ng;
     torch::Tensor h_t = cfg_.cache_prefix
                             ? prefix_cache_.CurrentHidden(b.samples, device_)

@@ -19,6 +19,7 @@
 #include "bench/runner/policy_factory.h"
 #include "bench/sweep/sweep_run.h"
 #include "core/error.h"
+#include "core/interrupt.h"
 #include "tests/runner/test_util.h"
 
 namespace foresight {
@@ -322,10 +323,18 @@ TEST(SweepResume, InterruptFinishesTheWorkInFlight) {
   EXPECT_EQ(b.ran, static_cast<long long>(groups[0].size()));
   EXPECT_TRUE(b.interrupted);
   EXPECT_FALSE(b.complete);
+  try {
+    ThrowIfInterrupted(b, "rerun");
+    ADD_FAILURE() << "an interrupted sweep did not throw";
+  } catch (const Interrupted& e) {
+    EXPECT_EQ(std::string(e.what()), StrCat("interrupted after ", groups[0].size(), " of ",
+                                            b.total_points, " episodes (all recorded); rerun"));
+  }
   o.interrupt_after_episodes = -1;
   const SweepSummary d = RunSweep(c3, o);
   EXPECT_TRUE(d.complete);
   EXPECT_FALSE(d.interrupted);
+  EXPECT_NO_THROW(ThrowIfInterrupted(d, "rerun"));
   EXPECT_EQ(Lines(root + "/run"), Lines(root + "/plain"));
 
   std::ifstream info(root + "/run/run_info.jsonl");

@@ -109,9 +109,12 @@ TEST_F(TrainTest, CorrectionFromReducedMatchesForward) {
   auto d = torch::tensor({2.0f, 5.0f});
   torch::NoGradGuard ng;
   auto ref = m->forward(h, q, a, mask, d);
-  auto got = CorrectionFromReduced(*m, m->token_reducer->forward(h), q, a, mask, d);
+  auto c_t = m->token_reducer->forward(h);
+  auto got = m->FromReduced(c_t, q, a, mask, d);
   EXPECT_TRUE(torch::equal(ref.mu, got.mu));
   EXPECT_TRUE(torch::equal(ref.logvar, got.logvar));
+  EXPECT_TRUE(torch::equal(ref.current, c_t));
+  EXPECT_FALSE(torch::equal(ref.mu, ref.current));  // the head does change the tokens
 }
 
 TEST_F(TrainTest, CorrectionStagesTrainAndEvaluate) {
