@@ -93,9 +93,9 @@ std::vector<CorrectionEvalRow> EvalCorrection(const TrainConfig& cfg_in, const D
       const int64_t N = static_cast<int64_t>(n);
       torch::Tensor c_t = cache.Rows(part, false, device);
       torch::Tensor target = cache.Rows(part, true, device);
-      auto out = corr->FromReduced(c_t, ToTensor(q, {N, P}, device),
-                                   ToTensor(act, {N, K, A}, device),
-                                   ToBoolTensor(mask, {N, K}, device), ToTensor(dl, {N}, device));
+      auto out =
+          corr->FromReduced(c_t, ToTensor(q, {N, P}, device), ToTensor(act, {N, K, A}, device),
+                            ToBoolTensor(mask, {N, K}, device), ToTensor(dl, {N}, device));
       torch::Tensor pe = (out.mu.to(torch::kFloat32) - target).flatten(1).norm(2, 1).cpu();
       torch::Tensor te = (c_t - target).flatten(1).norm(2, 1).cpu();
       torch::Tensor kc = correction::Confidence(out.logvar.to(torch::kFloat32)).cpu();
