@@ -24,6 +24,7 @@ struct EvalArgs {
   std::string inits = "all";
   std::string out;
   bool no_report = false;
+  bool rerun_changed = false;
   bool realtime = false;
   double realtime_hz = 0;  // 0 = the config's control_hz
   std::string merge_dir;
@@ -56,6 +57,7 @@ void RunEval(const EvalArgs& a) {
   o.jobs = a.jobs;
   o.shard = ParseShard(a.shard);
   o.inits = ParseInitRange(a.inits);
+  o.rerun_changed = a.rerun_changed;
   StopOnInterrupt(&o);
   const SweepSummary s = RunSweep(config, o);
   const std::string scope =
@@ -95,6 +97,9 @@ void AddEvalCommand(CLI::App& root) {
       ->capture_default_str();
   cmd->add_option("--out", a->out, "run directory (default results/<name>)");
   cmd->add_flag("--no-report", a->no_report, "skip the report after the sweep");
+  cmd->add_flag("--rerun-changed", a->rerun_changed,
+                "when a checkpoint changed since the run started, move the records of the "
+                "methods it serves to <out>/superseded/ and run them again (default: refuse)");
   cmd->add_flag("--realtime", a->realtime,
                 "real-time executor vs virtual clock on the config's points");
   cmd->add_option("--realtime-hz", a->realtime_hz, "wall-clock tick rate (default control_hz)");

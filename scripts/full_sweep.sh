@@ -14,6 +14,9 @@
 # per_task.csv, metrics.csv, plots/). Then: git add results/full && git commit.
 #   FS_JOBS      worker threads (default 2)
 #   FS_BLOCK     init states per block (default 4; keep it a multiple of the batch size)
+#   FS_RERUN_CHANGED=1  after a checkpoint was retrained in place: the first eval sets the
+#                records of the methods it serves aside (run dir's superseded/) and runs them
+#                again, instead of refusing the run directory
 #   --report     only pack and report, run nothing
 # OpenBLAS: the run takes the AVX-512 kernels where the CPU has them (1.17x on this VM's sweep,
 # results/perf/harness.md), whatever OPENBLAS_CORETYPE the environment pinned; each invocation's
@@ -43,8 +46,10 @@ if [ "${1:-}" != --report ]; then
     left=$(( deadline - $(date +%s) ))
     [ "$left" -gt 0 ] || break
     # a finished block is skipped in seconds: every one of its points is already recorded
+    rerun=()
+    [ "${FS_RERUN_CHANGED:-0}" = 1 ] && rerun=(--rerun-changed)
     timeout --signal=INT "$left" "$BIN" eval --config configs/sweeps/full.yaml --out "$RUN" \
-      --jobs "${FS_JOBS:-2}" --inits "$b:$((b + BLOCK))" --no-report
+      --jobs "${FS_JOBS:-2}" --inits "$b:$((b + BLOCK))" --no-report "${rerun[@]}"
     rc=$?
     [ "$rc" -eq 124 ] && break           # out of time
     [ "$rc" -eq 0 ] || { echo "eval failed (exit $rc)"; exit "$rc"; }

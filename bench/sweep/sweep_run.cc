@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <exception>
 #include <filesystem>
@@ -23,6 +24,7 @@
 #include "bench/records/jsonl.h"
 #include "bench/runner/policy_batcher.h"
 #include "bench/runner/policy_pool.h"
+#include "bench/sweep/supersede.h"
 #include "core/error.h"
 #include "core/interrupt.h"
 #include "core/paths.h"
@@ -96,9 +98,17 @@ std::map<std::string, std::string> PolicyFingerprints(const SweepConfig& config)
 // config.resolved.yaml says which checkpoint paths a run uses; policy_fingerprints.yaml says
 // what was in them. Resuming after a checkpoint was retrained in place would otherwise append
 // records of another model to the run without a word.
-void CheckPolicyFingerprints(const SweepConfig& config, const std::string& dir) {
+// With rerun_changed, a changed role's methods are set aside instead (sum->rerun_methods).
+void CheckPolicyFingerprints(const SweepConfig& config, const std::string& dir, bool rerun_changed,
+                             SweepSummary* sum) {
   const std::map<std::string, std::string> now = PolicyFingerprints(config);
   const std::string path = dir + "/policy_fingerprints.yaml";
+  auto write = [&] {
+    std::string text =
+        "# FNV-1a 64 of the files each policy loads (checked when the run is resumed)\n";
+    for (const auto& [role, fp] : now) text += StrCat(role, ": \"", fp, "\"\n");
+    WriteFileAtomically(path, text);
+  };
   if (fs::exists(path)) {
     YAML::Node old;
     try {
@@ -109,25 +119,37 @@ void CheckPolicyFingerprints(const SweepConfig& config, const std::string& dir) 
     FS_CHECK(old.IsMap() || old.IsNull(), path, ": must be a mapping of role to fingerprint");
     std::map<std::string, std::string> before;
     for (const auto& kv : old) before[kv.first.as<std::string>()] = kv.second.as<std::string>();
-    for (const auto& [role, f] : now) {
-      auto it = before.find(role);
-      FS_CHECK(it != before.end() && it->second == f, path, ": ", role,
-               "'s files changed since this run started (recorded '",
-               it == before.end() ? "<none>" : it->second, "', now '", f,
-               "'): its records would mix two models; use another --out directory (or delete "
-               "this one)");
-    }
     for (const auto& [role, f] : before) {
       FS_CHECK(now.count(role) == 1, path, ": ", role, " was recorded ('", f,
                "') but the config now gives it no fingerprinted files");
     }
+    std::set<std::string> rerun;
+    bool changed = false;
+    for (const auto& [role, f] : now) {
+      auto it = before.find(role);
+      if (it != before.end() && it->second == f) continue;
+      changed = true;
+      FS_CHECK(rerun_changed, path, ": ", role,
+               "'s files changed since this run started (recorded '",
+               it == before.end() ? "<none>" : it->second, "', now '", f,
+               "'): its records would mix two models; pass --rerun-changed to set its methods' "
+               "records aside (superseded/) and run them again, or use another --out directory");
+      // "policy" serves every method without its own; "method_policies.<m>" serves m.
+      for (const std::string& m : config.methods) {
+        const bool own = config.method_policies.count(m) == 1;
+        if (role == (own ? "method_policies." + m : std::string("policy"))) rerun.insert(m);
+      }
+    }
+    if (!changed) return;
+    // A changed role may serve no method (`policy` when every method has its own).
+    if (!rerun.empty()) {
+      sum->rerun_methods.assign(rerun.begin(), rerun.end());
+      sum->superseded = SupersedeMethods(dir, rerun).moved;
+    }
+    write();  // only after the move: a failure before it leaves the check failing again
     return;
   }
-  if (now.empty()) return;
-  std::string text =
-      "# FNV-1a 64 of the files each policy loads (checked when the run is resumed)\n";
-  for (const auto& [role, fp] : now) text += StrCat(role, ": \"", fp, "\"\n");
-  WriteFileAtomically(path, text);
+  if (!now.empty()) write();
 }
 
 }  // namespace
@@ -151,7 +173,7 @@ std::string ShardLogPath(const std::string& dir, const Shard& s) {
   return StrCat(dir, "/episodes.shard-", s.index, "-of-", s.count, ".jsonl");
 }
 
-std::vector<EpisodeRecord> ReadRunRecords(const std::string& dir) {
+std::vector<std::string> RunLogFiles(const std::string& dir) {
   std::vector<std::string> files;
   if (fs::is_directory(dir)) {
     for (const auto& e : fs::directory_iterator(dir)) {
@@ -159,6 +181,11 @@ std::vector<EpisodeRecord> ReadRunRecords(const std::string& dir) {
     }
   }
   std::sort(files.begin(), files.end());
+  return files;
+}
+
+std::vector<EpisodeRecord> ReadRunRecords(const std::string& dir) {
+  const std::vector<std::string> files = RunLogFiles(dir);
   std::vector<EpisodeRecord> out;
   std::map<std::string, size_t> index;
   for (const auto& file : files) {
@@ -188,7 +215,15 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   const std::vector<SweepPoint> all = ExpandSweep(config);
   ValidateSweep(config, all);
   WriteConfig(config, sum.out_dir);
-  CheckPolicyFingerprints(config, sum.out_dir);
+  CheckPolicyFingerprints(config, sum.out_dir, options.rerun_changed, &sum);
+  if (!sum.rerun_methods.empty()) {
+    std::string names;
+    for (const auto& m : sum.rerun_methods) names += (names.empty() ? "" : ", ") + m;
+    std::fprintf(
+        stderr,
+        "%s: changed checkpoints: %lld records of %s moved to superseded/; they run again\n",
+        sum.out_dir.c_str(), sum.superseded, names.c_str());
+  }
   // Units of work: single points, or with batch > 1 whole batch groups. A group with some
   // points recorded runs whole again (its members' results depend on running together) but
   // appends only the missing records.
@@ -334,6 +369,10 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   info["policy_steps"] = sum.steps;
   info["renders"] = sum.renders;
   if (sum.interrupted) info["interrupted"] = true;
+  if (!sum.rerun_methods.empty()) {
+    info["rerun_changed"] = sum.rerun_methods;
+    info["superseded"] = sum.superseded;
+  }
   if (config.batch > 1) {
     // Mean requests per batched policy call: how full the batches were.
     info["mean_batch"] = batch_calls > 0 ? static_cast<double>(batch_requests) / batch_calls : 0.0;

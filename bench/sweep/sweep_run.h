@@ -38,6 +38,10 @@ struct SweepOptions {
   const std::atomic<bool>* interrupt = nullptr;
   // Test hook: behave as if `interrupt` became true once this many episodes were appended.
   int interrupt_after_episodes = -1;
+  // When a policy's files changed since the run started (policy_fingerprints.yaml), set the
+  // records of the methods it serves aside (bench/sweep/supersede.h) and run them again,
+  // instead of refusing the directory. For a checkpoint retrained in place.
+  bool rerun_changed = false;
 };
 
 struct SweepSummary {
@@ -52,6 +56,9 @@ struct SweepSummary {
   long long renders = 0;
   bool complete = false;     // every point of the shard has a record
   bool interrupted = false;  // stopped early by SweepOptions::interrupt
+  // rerun_changed: the methods whose records were set aside, and how many records moved.
+  std::vector<std::string> rerun_methods;
+  long long superseded = 0;
 };
 
 // Runs (or resumes) the sweep. Throws foresight::Error on config problems or a failing episode
@@ -64,6 +71,9 @@ void StopOnInterrupt(SweepOptions* options);
 // Throws Interrupted ("interrupted after N of M episodes (all recorded); <how_to_resume>") when
 // the sweep stopped early; returns otherwise.
 void ThrowIfInterrupted(const SweepSummary& summary, const std::string& how_to_resume);
+
+// The episodes*.jsonl files directly inside `dir`, sorted (none if it does not exist).
+std::vector<std::string> RunLogFiles(const std::string& dir);
 
 // The JSONL file of a shard inside `dir`.
 std::string ShardLogPath(const std::string& dir, const Shard& shard);

@@ -265,6 +265,63 @@ TEST(SweepResume, ChangedWeightsAreRefused) {
   EXPECT_EQ(done.already_done, 1);
 }
 
+// --rerun-changed: the records of the methods a changed checkpoint serves move to
+// superseded/ (raw lines, nothing lost), the others stay byte for byte, those methods run
+// again, and the new fingerprints are recorded.
+TEST(SweepResume, RerunChangedSetsTheChangedMethodsAside) {
+  ASSERT_TRUE(kFileWeightedRegistered);
+  const std::string root = testing::TempDir("rerun");
+  const std::string weights = testing::WriteFile(root + "/w.bin", "first");
+  const SweepConfig c = LoadSweepConfig(testing::WriteFile(
+      root + "/c.yaml",
+      StrCat("name: rerun\nmax_policy_steps: 10\npolicy: {name: scripted}\n"
+             "method_policies: {naive_async: {name: file_weighted, config: {weights: ",
+             weights,
+             "}}}\n"
+             "suites: [libero_spatial]\ntasks: [0]\ninit_states: 2\n"
+             "methods: [sync, naive_async]\nlatency_steps: [2]\n")));
+  SweepOptions o = Opts(root + "/run", 1);
+  ASSERT_TRUE(RunSweep(c, o).complete);
+  const std::string log = root + "/run/episodes.jsonl";
+  const std::multiset<std::string> before = Lines(root + "/run");
+  std::vector<std::string> sync_lines;
+  {
+    std::ifstream in(log);
+    for (std::string line; std::getline(in, line);) {
+      if (line.find("\"method\":\"sync\"") != std::string::npos) sync_lines.push_back(line);
+    }
+  }
+  ASSERT_EQ(sync_lines.size(), 2u);
+  {
+    std::ofstream f(log, std::ios::app);
+    f << "{\"suite\": \"libero_spa";  // an interrupted write is dropped, not moved
+  }
+
+  testing::WriteFile(weights, "retrained");
+  EXPECT_THROW(RunSweep(c, o), Error);  // refused by default
+  o.rerun_changed = true;
+  const SweepSummary s = RunSweep(c, o);
+  EXPECT_EQ(s.rerun_methods, std::vector<std::string>{"naive_async"});
+  EXPECT_EQ(s.superseded, 2);
+  EXPECT_EQ(s.already_done, 2);
+  EXPECT_EQ(s.ran, 2);
+  EXPECT_TRUE(s.complete);
+  EXPECT_EQ(Lines(root + "/run"), before);  // the scripted policy ignores its weights
+
+  const EpisodeLog aside = ReadEpisodeLog(root + "/run/superseded/episodes.jsonl");
+  ASSERT_EQ(aside.records.size(), 2u);
+  for (const auto& r : aside.records) EXPECT_EQ(r.method, "naive_async");
+  std::ifstream in(log);
+  std::vector<std::string> head;
+  for (std::string line; head.size() < 2 && std::getline(in, line);) head.push_back(line);
+  EXPECT_EQ(head, sync_lines);  // kept records first, unchanged
+
+  o.rerun_changed = false;  // the new fingerprints were recorded: a plain resume is accepted
+  const SweepSummary again = RunSweep(c, o);
+  EXPECT_EQ(again.ran, 0);
+  EXPECT_TRUE(again.rerun_methods.empty());
+}
+
 // Batched workers run fixed groups of points: the records depend on the batch size, but not
 // on the jobs or on an interruption; with a policy whose batched calls are its single calls,
 // they equal the unbatched run's.
