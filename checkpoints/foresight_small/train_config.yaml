@@ -2,7 +2,7 @@ run: correction2_small
 mode: correction2
 model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
-init_from: checkpoints/foresight_small
+init_from: /tmp/c1new
 export_base: checkpoints/base_small
 steps: 16000
 batch_size: 128
@@ -23,7 +23,7 @@ data:
   max_tasks: 0
   max_episodes_per_task: 0
   held_out_episodes: 2
-  load_threads: 2
+  load_threads: 8
 augment:
   enabled: true
   max_shift_px: 8
