@@ -18,6 +18,9 @@ int RunDefaultEvaluation() {
   std::printf("default job: sweep '%s' (configs/sweeps/default.yaml), %d workers -> %s\n",
               config.name.c_str(), opts.jobs, opts.out_dir.c_str());
   std::fflush(stdout);
+  // out/default is the main job's scratch run: after a pull that brings retrained checkpoints,
+  // set the changed methods' records aside and rerun them rather than refuse the directory.
+  opts.rerun_changed = true;
   StopOnInterrupt(&opts);
   const SweepSummary s = RunSweep(config, opts);
   std::printf("%lld episodes (%lld resumed) in %.1f s, %.0f episodes/hour -> %s\n", s.ran,
