@@ -30,13 +30,12 @@ SupersedeSummary SupersedeMethods(const std::string& dir, const std::set<std::st
     size_t i = 0;
     for (std::string line; std::getline(lines, line); ++i) {
       FS_CHECK(i < log.records.size(), path, ":", i + 1, ": more lines than records");
-      (methods.count(log.records[i].method) ? move : keep) += line + "\n";
+      const bool set_aside = methods.count(log.records[i].method) == 1;
+      (set_aside ? move : keep) += line + "\n";
+      ++(set_aside ? sum.moved : sum.kept);
     }
     FS_CHECK(i == log.records.size(), path, ": ", log.records.size(), " records but ", i, " lines");
-    if (move.empty() && !log.truncated_tail) {
-      sum.kept += static_cast<long long>(i);
-      continue;
-    }
+    if (move.empty() && !log.truncated_tail) continue;
     if (!move.empty()) {
       const fs::path aside = fs::path(dir) / "superseded" / fs::path(path).filename();
       fs::create_directories(aside.parent_path());
@@ -46,8 +45,6 @@ SupersedeSummary SupersedeMethods(const std::string& dir, const std::set<std::st
       FS_CHECK(out.good(), aside.string(), ": cannot write the superseded records");
     }
     WriteFileAtomically(path, keep);
-    for (char c : move) sum.moved += c == '\n';
-    for (char c : keep) sum.kept += c == '\n';
   }
   return sum;
 }
