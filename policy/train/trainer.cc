@@ -298,9 +298,10 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
     // On logged steps: the same loss (same noise and times) with reducer(H_t) of the stale frame
     // in place of reducer(H_{t+delta}). aux = stale - true is how much the expert reads the
     // future tokens; near 0 it ignores them and can only predict a chunk averaged over delta.
-    // Without cache_prefix this costs two more VLM forwards on logged steps only: the joint
-    // forward of future_mask: jetson_pi lets the prefix attend to the future tokens, so the
-    // prefix cannot be shared between the two losses.
+    // Without cache_prefix this costs two more VLM forwards on logged steps only. Under
+    // future_mask: jetson_pi the prefix attends to the future tokens, so the two losses cannot
+    // share it; under consistent (the shipped configs) one EncodePrefix could serve both, not
+    // done here as it would split the loss path by mask mode for ~2% of a logged step.
     torch::NoGradGuard ng;
     torch::Tensor h_t = cfg_.cache_prefix
                             ? prefix_cache_.CurrentHidden(b.samples, device_)

@@ -96,7 +96,7 @@ TEST_F(TrainTest, VlashTrainsAStateConditionedModel) {
   EXPECT_TRUE(info.model_config.state_conditioning);
 }
 
-TEST_F(TrainTest, CorrectionFromReducedMatchesForward) {
+TEST_F(TrainTest, CorrectionFromReducedTokensMatchesForward) {
   pi05::Pi05Config cfg = pi05::LoadPi05Config(RepoPath("configs/model/tiny.yaml"));
   correction::FutureCorrection m(cfg.correction, cfg.vlm.width, cfg.expert.width, cfg.action_dim,
                                  cfg.proprio_dim);
