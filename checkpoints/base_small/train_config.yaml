@@ -4,7 +4,7 @@ model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
 init_from: checkpoints/base_small
 export_base: ""
-steps: 15000
+steps: 6500
 batch_size: 64
 seed: 42
 workers: 7

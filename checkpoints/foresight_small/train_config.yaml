@@ -2,7 +2,7 @@ run: correction2_small
 mode: correction2
 model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
-init_from: /tmp/c1new
+init_from: checkpoints/foresight_small
 export_base: checkpoints/base_small
 steps: 16000
 batch_size: 128

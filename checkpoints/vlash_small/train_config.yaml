@@ -2,9 +2,9 @@ run: vlash_small
 mode: vlash
 model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
-init_from: ""
+init_from: checkpoints/vlash_small
 export_base: ""
-steps: 15000
+steps: 6500
 batch_size: 64
 seed: 42
 workers: 7

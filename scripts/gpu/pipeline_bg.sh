@@ -12,7 +12,8 @@
 # FS_BASE (a checkpoint directory in the carried tree, e.g. checkpoints/base_small) skips BC,
 # VLASH and the base's sync eval and trains the correction stages on that base; FS_C1_INIT
 # (default: the base) starts stage 1 elsewhere, e.g. checkpoints/foresight_small to continue
-# its reducer and expert, and FS_C1_STEPS sizes stage 1's cosine schedule.
+# its reducer and expert, and FS_C1_STEPS sizes stage 1's cosine schedule. FS_BC_ONLY=1 stops
+# after BC, VLASH and the base's sync eval.
 set -uo pipefail
 source scripts/gpu/env.sh
 STATE=/tmp/fspipe
@@ -92,6 +93,14 @@ sync_eval() {  # one process per shard, as the demos (threads rendering in one p
   cp "$STATE/sync.log" "$STATE/base_sync/"
   tar -cf "$STATE/base_sync.tar" -C "$STATE" base_sync && touch "$STATE/sync.done"
 }
+# FS_BC_ONLY=1: a candidate base (and VLASH) with its sync eval, no correction stages: a
+# base trained on is worth the correction stages' retraining only when its sync success moves.
+if [ "${FS_BC_ONLY:-0}" = 1 ]; then
+  [ "${FS_SYNC_INITS:-10}" -gt 0 ] && [ -f "$STATE/bc_small.done" ] && sync_eval
+  stamp "all done (FS_BC_ONLY)"
+  touch "$STATE/all.done"
+  exit 0
+fi
 [ "${FS_SYNC_INITS:-10}" -gt 0 ] && [ -f "$STATE/bc_small.done" ] && sync_eval &
 train correction1_small "${FS_C1_MIN:-3}" correction --stage 1 \
   --config configs/train/correction_stage1.yaml --set "init_from=${FS_C1_INIT:-$BASE}" \
