@@ -1,9 +1,9 @@
 # Resolved sweep config (every default explicit); rerun with
 #   foresight eval --config /work/main/out/default/config.resolved.yaml
 # source config: /work/main/configs/sweeps/default.yaml
-# git revision: b345c032900f-dirty
-# machine: vm, 2 cores, Linux 6.18.44-fc-v1607 x86_64, OpenBLAS Haswell
-# started: 2026-12-15T08:43:58Z
+# git revision: d1921dff0c14
+# machine: vm, 2 cores, Linux 6.18.44-fc-v4990 x86_64, OpenBLAS Haswell
+# started: 2026-12-22T11:14:37Z
 name: default
 seed: 0
 control_hz: 20
