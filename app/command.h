@@ -28,6 +28,12 @@ std::vector<CommandEntry> Commands();
 // Registers a subcommand; used through FORESIGHT_REGISTER_COMMAND.
 bool RegisterCommand(const char* name, AddCommandFn add);
 
+// Thrown by a callback that has done its work but must end the process with a given status
+// (e.g. `foresight compare` on a regression, for CI gates); main() returns `code`.
+struct ExitStatus {
+  int code = 0;
+};
+
 // What `foresight` with no subcommand runs: the main job on its embedded default.
 // Set by the command that owns the main job (cmd_default.cc).
 using DefaultJobFn = int (*)();

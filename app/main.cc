@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
     if (root.get_subcommands().empty()) return foresight::app::RunDefaultJob();
   } catch (const CLI::ParseError& e) {
     return root.exit(e);
+  } catch (const foresight::app::ExitStatus& e) {
+    return e.code;
   } catch (const foresight::Interrupted& e) {
     std::fprintf(stderr, "foresight: %s\n", e.what());
     return foresight::kInterruptedExitCode;

@@ -1,0 +1,187 @@
+#include "bench/records/compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <unordered_map>
+#include <utility>
+
+#include "bench/records/table.h"
+#include "core/error.h"
+
+namespace foresight {
+namespace {
+
+std::unordered_map<std::string, const EpisodeRecord*> ByKey(const std::vector<EpisodeRecord>& run,
+                                                            const char* which) {
+  std::unordered_map<std::string, const EpisodeRecord*> out;
+  for (const EpisodeRecord& r : run) {
+    const std::string key = EpisodeKey(r);
+    FS_CHECK(out.emplace(key, &r).second, "the ", which, " run holds episode ", key, " twice");
+  }
+  return out;
+}
+
+// Holm-Bonferroni: the i-th smallest of m p-values is scaled by (m - i), and the adjusted values
+// are made monotone, so that rejecting where adjusted < alpha controls the family-wise error.
+void HolmAdjust(std::vector<CompareRow>& rows) {
+  std::vector<size_t> order;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].paired > 0) order.push_back(i);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return rows[a].p_drop < rows[b].p_drop; });
+  const double m = static_cast<double>(order.size());
+  double running = 0.0;
+  for (size_t rank = 0; rank < order.size(); ++rank) {
+    CompareRow& row = rows[order[rank]];
+    running = std::max(running, std::min(1.0, (m - static_cast<double>(rank)) * row.p_drop));
+    row.p_adjusted = running;
+  }
+}
+
+std::string Fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), format, v);
+  return buf;
+}
+
+}  // namespace
+
+double McNemarDropPValue(long long lost, long long gained) {
+  FS_CHECK(lost >= 0 && gained >= 0, "McNemarDropPValue: counts must be >= 0, got ", lost, ", ",
+           gained);
+  const long long n = lost + gained;
+  if (n == 0 || lost == 0) return 1.0;
+  // P(X >= lost), X ~ Binomial(n, 1/2), summed in log space: n runs to the tens of thousands.
+  const double log_half_n = -static_cast<double>(n) * std::log(2.0);
+  const double lg_n1 = std::lgamma(static_cast<double>(n) + 1.0);
+  std::vector<double> terms;
+  terms.reserve(static_cast<size_t>(n - lost + 1));
+  for (long long k = lost; k <= n; ++k) {
+    terms.push_back(lg_n1 - std::lgamma(static_cast<double>(k) + 1.0) -
+                    std::lgamma(static_cast<double>(n - k) + 1.0) + log_half_n);
+  }
+  const double top = *std::max_element(terms.begin(), terms.end());
+  double sum = 0.0;
+  for (double t : terms) sum += std::exp(t - top);
+  return std::min(1.0, std::exp(top + std::log(sum)));
+}
+
+CompareResult ComparePaired(const std::vector<EpisodeRecord>& base,
+                            const std::vector<EpisodeRecord>& candidate,
+                            const CompareOptions& options) {
+  FS_CHECK(std::isfinite(options.alpha) && options.alpha > 0 && options.alpha < 1,
+           "compare: alpha must lie in (0, 1), got ", options.alpha);
+  FS_CHECK(std::isfinite(options.max_drop_points) && options.max_drop_points >= 0,
+           "compare: max_drop_points must be >= 0, got ", options.max_drop_points);
+  const auto base_keys = ByKey(base, "base");
+  const auto cand_keys = ByKey(candidate, "candidate");
+
+  CompareResult out;
+  std::map<std::pair<std::string, std::string>, size_t> index;  // (suite, column) -> row
+  std::vector<std::string> suites, columns;
+  auto row_of = [&](const std::string& suite, const std::string& column) -> CompareRow& {
+    auto [it, fresh] = index.emplace(std::make_pair(suite, column), out.rows.size());
+    if (fresh) {
+      out.rows.push_back(CompareRow{});
+      out.rows.back().suite = suite;
+      out.rows.back().method = column;
+      if (std::find(suites.begin(), suites.end(), suite) == suites.end()) suites.push_back(suite);
+      if (std::find(columns.begin(), columns.end(), column) == columns.end()) {
+        columns.push_back(column);
+      }
+    }
+    return out.rows[it->second];
+  };
+  std::map<std::string, CompareRow> pooled;  // column -> the "all" row
+  for (const EpisodeRecord& b : base) {      // the base run's order, not the hash map's
+    auto it = cand_keys.find(EpisodeKey(b));
+    if (it == cand_keys.end()) {
+      ++out.base_only;
+      continue;
+    }
+    const EpisodeRecord& c = *it->second;
+    const std::string column = MethodColumn(b);
+    for (CompareRow* row : {&row_of(b.suite, column), &pooled[column]}) {
+      row->paired += 1;
+      row->base_successes += b.success ? 1 : 0;
+      row->candidate_successes += c.success ? 1 : 0;
+      row->lost += (b.success && !c.success) ? 1 : 0;
+      row->gained += (!b.success && c.success) ? 1 : 0;
+    }
+    ++out.paired;
+  }
+  for (const auto& [key, rec] : cand_keys) {
+    if (base_keys.count(key) == 0) ++out.candidate_only;
+  }
+  FS_CHECK(out.paired > 0, "compare: the two runs share no episode (pairs need the same suite, ",
+           "task, init state, method, Delta, Delta_ae, theta and seed: the same sweep config); ",
+           "base has ", base.size(), ", candidate ", candidate.size());
+  // Sort the per-suite rows by the order suites and columns first appeared, then the pooled
+  // rows; a single suite needs no pooled row.
+  std::stable_sort(out.rows.begin(), out.rows.end(), [&](const CompareRow& a, const CompareRow& b) {
+    auto pos = [](const std::vector<std::string>& v, const std::string& s) {
+      return std::find(v.begin(), v.end(), s) - v.begin();
+    };
+    return std::make_pair(pos(suites, a.suite), pos(columns, a.method)) <
+           std::make_pair(pos(suites, b.suite), pos(columns, b.method));
+  });
+  if (suites.size() > 1) {
+    for (const std::string& column : columns) {
+      CompareRow row = pooled[column];
+      row.suite = "all";
+      row.method = column;
+      out.rows.push_back(row);
+    }
+  }
+  for (CompareRow& row : out.rows) row.p_drop = McNemarDropPValue(row.lost, row.gained);
+  HolmAdjust(out.rows);
+  for (CompareRow& row : out.rows) {
+    const double drop_points = 100.0 * (row.base_rate() - row.candidate_rate());
+    row.regression = row.p_adjusted < options.alpha && drop_points > options.max_drop_points;
+    out.regressions += row.regression ? 1 : 0;
+  }
+  return out;
+}
+
+std::string RenderCompareMarkdown(const CompareResult& result, const CompareOptions& options,
+                                  const std::string& base_label,
+                                  const std::string& candidate_label) {
+  std::string md = StrCat("# Paired comparison: ", base_label, " -> ", candidate_label, "\n\n");
+  md += StrCat("Episodes paired by (suite, task, init state, method, Δ, Δ_ae, θ, seed): ",
+               result.paired, "; only in the base run: ", result.base_only,
+               "; only in the candidate run: ", result.candidate_only, ".\n\n");
+  md += StrCat("Gate: a row regresses when its success rate falls by more than ",
+               Fmt("%g", options.max_drop_points),
+               " points and McNemar's exact one-sided p-value (losses against gains among the "
+               "discordant pairs), Holm-adjusted over the ",
+               result.rows.size(), " rows, is below ", Fmt("%g", options.alpha),
+               ". Rows pool the Δ of a suite and method; suite \"all\" pools the suites.\n\n");
+  md +=
+      "| suite | method | paired | base % | candidate % | change (points) | lost | gained | "
+      "p (drop) | Holm p | verdict |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const CompareRow& r : result.rows) {
+    md += StrCat("| ", r.suite, " | ", r.method, " | ", r.paired, " | ",
+                 Fmt("%.1f", 100.0 * r.base_rate()), " | ", Fmt("%.1f", 100.0 * r.candidate_rate()),
+                 " | ", Fmt("%+.1f", 100.0 * (r.candidate_rate() - r.base_rate())), " | ", r.lost,
+                 " | ", r.gained, " | ", Fmt("%.3g", r.p_drop), " | ", Fmt("%.3g", r.p_adjusted),
+                 " | ", r.regression ? "**regression**" : "ok", " |\n");
+  }
+  md += "\n";
+  if (result.regressions == 0) {
+    md += "result: no regression\n";
+  } else {
+    std::string names;
+    for (const CompareRow& r : result.rows) {
+      if (r.regression) names += StrCat(names.empty() ? "" : ", ", r.suite, "/", r.method);
+    }
+    md += StrCat("result: ", result.regressions, " regression", result.regressions == 1 ? "" : "s",
+                 " (", names, ")\n");
+  }
+  return md;
+}
+
+}  // namespace foresight
