@@ -1,9 +1,9 @@
 # Resolved sweep config (every default explicit); rerun with
 #   foresight eval --config /tmp/full/config.resolved.yaml
 # source config: /work/main/configs/sweeps/full.yaml
-# git revision: 5810482e5245
-# machine: vm, 2 cores, Linux 6.18.44-fc-v1607 x86_64, OpenBLAS SkylakeX
-# started: 2026-12-15T01:20:05Z
+# git revision: d1921dff0c14
+# machine: vm, 2 cores, Linux 6.18.44-fc-v4990 x86_64, OpenBLAS SkylakeX
+# started: 2026-12-22T11:25:47Z
 name: full
 seed: 0
 control_hz: 20
