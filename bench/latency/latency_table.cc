@@ -1,19 +1,11 @@
 #include "bench/latency/latency_table.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <sstream>
 
+#include "core/format.h"
+
 namespace foresight::latency {
-namespace {
-
-std::string Fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), f, v);
-  return buf;
-}
-
-}  // namespace
 
 std::string LatencyMarkdown(const LatencyReport& r) {
   std::ostringstream s;
@@ -32,13 +24,15 @@ std::string LatencyMarkdown(const LatencyReport& r) {
   s << "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   const double base = r.rows.empty() ? 0.0 : r.rows[r.baseline_row].total_ms;
   for (const auto& row : r.rows) {
-    s << "| " << row.method << " | " << row.dtype << " | " << Fmt("%.2f", row.vit_ms) << " | "
-      << Fmt("%.2f", row.llm_ms) << " | " << Fmt("%.2f", row.expert_ms) << " | "
-      << Fmt("%.2f", row.total_ms) << " | " << Fmt("%.2f", row.reaction_ms()) << " | "
-      << Fmt("%.1f", 1e3 / row.reaction_ms()) << " | " << Fmt("%.2f", row.skipped_reaction_ms())
-      << " | " << Fmt("%.1f", 1e3 / row.skipped_reaction_ms()) << " | "
-      << (row.peak_gib > 0 ? Fmt("%.2f", row.peak_gib) : std::string("-")) << " | "
-      << Fmt("%.2fx", base / row.total_ms) << " |\n";
+    s << "| " << row.method << " | " << row.dtype << " | " << FormatNumber("%.2f", row.vit_ms)
+      << " | " << FormatNumber("%.2f", row.llm_ms) << " | " << FormatNumber("%.2f", row.expert_ms)
+      << " | " << FormatNumber("%.2f", row.total_ms) << " | "
+      << FormatNumber("%.2f", row.reaction_ms()) << " | "
+      << FormatNumber("%.1f", 1e3 / row.reaction_ms()) << " | "
+      << FormatNumber("%.2f", row.skipped_reaction_ms()) << " | "
+      << FormatNumber("%.1f", 1e3 / row.skipped_reaction_ms()) << " | "
+      << (row.peak_gib > 0 ? FormatNumber("%.2f", row.peak_gib) : std::string("-")) << " | "
+      << FormatNumber("%.2fx", base / row.total_ms) << " |\n";
   }
   // The headline ratios of the targets: all optimisations against naive and the peer.
   const LatencyRow* opt = nullptr;
@@ -48,11 +42,13 @@ std::string LatencyMarkdown(const LatencyReport& r) {
     if (row.spec == "python eager") peer = &row;
   }
   if (opt != nullptr && !r.rows.empty()) {
-    s << "\nAll optimisations (" << opt->dtype << "): total " << Fmt("%.2f", opt->total_ms)
-      << " ms, action expert " << Fmt("%.2f", opt->expert_ms) << " ms; "
-      << Fmt("%.2fx", base / opt->total_ms) << " faster than " << r.rows[r.baseline_row].method;
+    s << "\nAll optimisations (" << opt->dtype << "): total " << FormatNumber("%.2f", opt->total_ms)
+      << " ms, action expert " << FormatNumber("%.2f", opt->expert_ms) << " ms; "
+      << FormatNumber("%.2fx", base / opt->total_ms) << " faster than "
+      << r.rows[r.baseline_row].method;
     if (peer != nullptr) {
-      s << ", " << Fmt("%.2fx", peer->total_ms / opt->total_ms) << " faster than " << peer->method;
+      s << ", " << FormatNumber("%.2fx", peer->total_ms / opt->total_ms) << " faster than "
+        << peer->method;
     }
     s << ".\n";
   }
@@ -72,10 +68,11 @@ std::string LatencyMarkdown(const LatencyReport& r) {
     }
   }
   s << "\n## Physical floor (" << r.floor_dtype << ")\n\n";
-  s << "Measured on this device in this run: " << Fmt("%.1f", r.rates.matmul_flops_per_s / 1e12)
-    << " TFLOP/s (" << r.rates.matmul_n << "^3 matmul, " << r.floor_dtype << "), "
-    << Fmt("%.1f", r.rates.copy_bytes_per_s / 1e9) << " GB/s copy bandwidth ("
-    << Fmt("%.0f", r.rates.copy_mib)
+  s << "Measured on this device in this run: "
+    << FormatNumber("%.1f", r.rates.matmul_flops_per_s / 1e12) << " TFLOP/s (" << r.rates.matmul_n
+    << "^3 matmul, " << r.floor_dtype << "), "
+    << FormatNumber("%.1f", r.rates.copy_bytes_per_s / 1e9) << " GB/s copy bandwidth ("
+    << FormatNumber("%.0f", r.rates.copy_mib)
     << " MiB device copy, read + write). Floor = max(FLOPs / rate, bytes / bandwidth); bytes are "
        "weights read once per use plus KV-cache reads (activations not counted), so the floor is "
        "a lower bound.\n\n";
@@ -95,14 +92,15 @@ std::string LatencyMarkdown(const LatencyReport& r) {
                   {"Action expert (all steps)", &r.cost.expert, best ? best->expert_ms : 0.0}};
   for (const auto& p : parts) {
     const double f = FloorMs(*p.c, r.rates);
-    s << "| " << p.name << " | " << Fmt("%.2f", p.c->flops / 1e9) << " | "
-      << Fmt("%.1f", p.c->bytes / 1e6) << " | " << Fmt("%.3f", f) << " | "
-      << Fmt("%.2f", p.measured) << " | " << Fmt("%.1fx", p.measured / f) << " |\n";
+    s << "| " << p.name << " | " << FormatNumber("%.2f", p.c->flops / 1e9) << " | "
+      << FormatNumber("%.1f", p.c->bytes / 1e6) << " | " << FormatNumber("%.3f", f) << " | "
+      << FormatNumber("%.2f", p.measured) << " | " << FormatNumber("%.1fx", p.measured / f)
+      << " |\n";
   }
-  s << "| Total (sum of per-component floors) | " << Fmt("%.2f", total.flops / 1e9) << " | "
-    << Fmt("%.1f", total.bytes / 1e6) << " | " << Fmt("%.3f", sum_floor) << " | "
-    << Fmt("%.2f", best ? best->total_ms : 0.0) << " | "
-    << Fmt("%.1fx", (best ? best->total_ms : 0.0) / sum_floor) << " |\n";
+  s << "| Total (sum of per-component floors) | " << FormatNumber("%.2f", total.flops / 1e9)
+    << " | " << FormatNumber("%.1f", total.bytes / 1e6) << " | " << FormatNumber("%.3f", sum_floor)
+    << " | " << FormatNumber("%.2f", best ? best->total_ms : 0.0) << " | "
+    << FormatNumber("%.1fx", (best ? best->total_ms : 0.0) / sum_floor) << " |\n";
   if (best != nullptr) s << "\nBest measured row: " << best->method << ".\n";
   return s.str();
 }
@@ -117,10 +115,11 @@ std::string DeviceProfileYaml(const LatencyReport& r, const std::string& device_
   s << "paths:\n";
   for (const auto& row : r.rows) {
     if (row.profile_key.empty()) continue;
-    s << "  " << row.profile_key << ": {vit_ms: " << Fmt("%.3f", row.vit_ms)
-      << ", llm_ms: " << Fmt("%.3f", row.llm_ms) << ", expert_ms: " << Fmt("%.3f", row.expert_ms)
-      << ", total_ms: "
-      << Fmt("%.3f", std::max(row.total_ms, row.vit_ms + row.llm_ms + row.expert_ms - 0.999))
+    s << "  " << row.profile_key << ": {vit_ms: " << FormatNumber("%.3f", row.vit_ms)
+      << ", llm_ms: " << FormatNumber("%.3f", row.llm_ms)
+      << ", expert_ms: " << FormatNumber("%.3f", row.expert_ms) << ", total_ms: "
+      << FormatNumber("%.3f",
+                      std::max(row.total_ms, row.vit_ms + row.llm_ms + row.expert_ms - 0.999))
       << "}\n";
   }
   return s.str();

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <unordered_map>
 #include <utility>
 
 #include "bench/records/table.h"
 #include "core/error.h"
+#include "core/format.h"
 
 namespace foresight {
 namespace {
@@ -41,12 +41,6 @@ void HolmAdjust(std::vector<CompareRow>& rows) {
   }
 }
 
-std::string Fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), format, v);
-  return buf;
-}
-
 }  // namespace
 
 double McNemarDropPValue(long long lost, long long gained) {
@@ -76,7 +70,7 @@ CompareResult ComparePaired(const std::vector<EpisodeRecord>& base,
            "compare: alpha must lie in (0, 1), got ", options.alpha);
   FS_CHECK(std::isfinite(options.max_drop_points) && options.max_drop_points >= 0,
            "compare: max_drop_points must be >= 0, got ", options.max_drop_points);
-  const auto base_keys = ByKey(base, "base");
+  ByKey(base, "base");  // for its duplicate check: then candidate_only is a difference
   const auto cand_keys = ByKey(candidate, "candidate");
 
   CompareResult out;
@@ -113,9 +107,7 @@ CompareResult ComparePaired(const std::vector<EpisodeRecord>& base,
     }
     ++out.paired;
   }
-  for (const auto& [key, rec] : cand_keys) {
-    if (base_keys.count(key) == 0) ++out.candidate_only;
-  }
+  out.candidate_only = static_cast<decltype(out.candidate_only)>(candidate.size()) - out.paired;
   FS_CHECK(out.paired > 0, "compare: the two runs share no episode (pairs need the same suite, ",
            "task, init state, method, Delta, Delta_ae, theta and seed: the same sweep config); ",
            "base has ", base.size(), ", candidate ", candidate.size());
@@ -154,10 +146,10 @@ std::string RenderCompareMarkdown(const CompareResult& result, const CompareOpti
                result.paired, "; only in the base run: ", result.base_only,
                "; only in the candidate run: ", result.candidate_only, ".\n\n");
   md += StrCat("Gate: a row regresses when its success rate falls by more than ",
-               Fmt("%g", options.max_drop_points),
+               FormatNumber("%g", options.max_drop_points),
                " points and McNemar's exact one-sided p-value (losses against gains among the "
                "discordant pairs), Holm-adjusted over the ",
-               result.rows.size(), " rows, is below ", Fmt("%g", options.alpha),
+               result.rows.size(), " rows, is below ", FormatNumber("%g", options.alpha),
                ". Rows pool the Δ of a suite and method; suite \"all\" pools the suites.\n\n");
   md +=
       "| suite | method | paired | base % | candidate % | change (points) | lost | gained | "
@@ -165,10 +157,12 @@ std::string RenderCompareMarkdown(const CompareResult& result, const CompareOpti
   md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CompareRow& r : result.rows) {
     md += StrCat("| ", r.suite, " | ", r.method, " | ", r.paired, " | ",
-                 Fmt("%.1f", 100.0 * r.base_rate()), " | ", Fmt("%.1f", 100.0 * r.candidate_rate()),
-                 " | ", Fmt("%+.1f", 100.0 * (r.candidate_rate() - r.base_rate())), " | ", r.lost,
-                 " | ", r.gained, " | ", Fmt("%.3g", r.p_drop), " | ", Fmt("%.3g", r.p_adjusted),
-                 " | ", r.regression ? "**regression**" : "ok", " |\n");
+                 FormatNumber("%.1f", 100.0 * r.base_rate()), " | ",
+                 FormatNumber("%.1f", 100.0 * r.candidate_rate()), " | ",
+                 FormatNumber("%+.1f", 100.0 * (r.candidate_rate() - r.base_rate())), " | ", r.lost,
+                 " | ", r.gained, " | ", FormatNumber("%.3g", r.p_drop), " | ",
+                 FormatNumber("%.3g", r.p_adjusted), " | ", r.regression ? "**regression**" : "ok",
+                 " |\n");
   }
   md += "\n";
   if (result.regressions == 0) {

@@ -1,21 +1,15 @@
 #include "bench/records/table.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <set>
 #include <sstream>
 #include <tuple>
 
 #include "bench/records/wilson.h"
+#include "core/format.h"
 
 namespace foresight {
 namespace {
-
-std::string Fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), format, v);
-  return buf;
-}
 
 // Everything the renderers need, grouped once.
 struct TableModel {
@@ -94,7 +88,7 @@ std::string Label(const std::string& column, const TableOptions& opt) {
 
 std::string MdCell(const TableCell* cell, const TableOptions& opt) {
   if (cell == nullptr || cell->episodes == 0) return "-";
-  std::string s = Fmt("%.1f", 100.0 * cell->rate());
+  std::string s = FormatNumber("%.1f", 100.0 * cell->rate());
   if (opt.show_counts) s += " (" + std::to_string(cell->episodes) + ")";
   return s;
 }
@@ -103,7 +97,7 @@ std::string MdCell(const TableCell* cell, const TableOptions& opt) {
 
 std::string MethodColumn(const EpisodeRecord& rec) {
   if (!rec.theta) return rec.method;
-  return rec.method + "@theta=" + Fmt("%g", *rec.theta);
+  return rec.method + "@theta=" + FormatNumber("%g", *rec.theta);
 }
 
 std::string RenderTableMarkdown(const std::vector<EpisodeRecord>& records,
@@ -146,13 +140,15 @@ std::string RenderTableMarkdown(const std::vector<EpisodeRecord>& records,
   for (const auto& s : m.suites) {
     if (has_sync) {
       const TableCell* c = sync_of(s);
-      os << " " << (c == nullptr || c->episodes == 0 ? "-" : Fmt("%.1f", 100.0 * c->rate()))
+      os << " "
+         << (c == nullptr || c->episodes == 0 ? "-" : FormatNumber("%.1f", 100.0 * c->rate()))
          << " |";
     }
     for (const auto& c : m.columns) {
       double mean;
       TableCell pooled;
-      os << " " << (m.Average(s, c, mean, pooled) ? Fmt("%.1f", 100.0 * mean) : "-") << " |";
+      os << " " << (m.Average(s, c, mean, pooled) ? FormatNumber("%.1f", 100.0 * mean) : "-")
+         << " |";
     }
   }
   os << "\n";
@@ -167,8 +163,9 @@ std::string RenderTableCsv(const std::vector<EpisodeRecord>& records, const Tabl
   auto row = [&](const std::string& s, const std::string& method, const std::string& delta,
                  long long n, long long k, double rate) {
     const Interval ci = WilsonInterval(k, n);
-    os << s << "," << method << "," << delta << "," << n << "," << k << "," << Fmt("%.6f", rate)
-       << "," << Fmt("%.6f", ci.low) << "," << Fmt("%.6f", ci.high) << "\n";
+    os << s << "," << method << "," << delta << "," << n << "," << k << ","
+       << FormatNumber("%.6f", rate) << "," << FormatNumber("%.6f", ci.low) << ","
+       << FormatNumber("%.6f", ci.high) << "\n";
   };
   for (const auto& s : m.suites) {
     auto it = m.sync.find(s);
