@@ -144,11 +144,29 @@ FutureCorrectionImpl::FutureCorrectionImpl(const CorrectionConfig& c, int vlm_di
                                  Ffn(3 + c.time_fourier_dim, c.time_embed_dim, c.time_embed_dim));
   const int cond_dim = c.action_encoder_out_dim + c.proprio_embed_dim + c.time_embed_dim;
   future_head = register_module("future_head", FutureHead(c, cond_dim, token_dim));
+  if (c.delta_tokens) {
+    delta_embed = register_module("delta_embed", torch::nn::Embedding(torch::nn::EmbeddingOptions(
+                                                     c.max_prefix_len + 1, token_dim)));
+  }
   InitParameters(0, 0.02, /*faithful=*/true);
 }
 
 void FutureCorrectionImpl::InitParameters(std::uint64_t seed, double std, bool faithful) {
   pi05::InitModuleParameters(*this, seed, std, faithful);
+  if (delta_embed) {
+    torch::NoGradGuard no_grad;
+    delta_embed->weight.zero_();
+  }
+}
+
+torch::Tensor FutureCorrectionImpl::ExpertTokens(const torch::Tensor& mu,
+                                                 const torch::Tensor& delta) {
+  if (!delta_embed) return mu;
+  FS_CHECK(delta.dim() == 1 && delta.size(0) == mu.size(0), "ExpertTokens: delta must be [",
+           mu.size(0), "], got ", delta.sizes());
+  const torch::Tensor idx =
+      delta.round().clamp(0, cfg.max_prefix_len).to(torch::kLong).to(mu.device());
+  return mu + delta_embed->forward(idx).unsqueeze(1).to(mu.scalar_type());
 }
 
 FutureOutput FutureCorrectionImpl::forward(const torch::Tensor& hidden,

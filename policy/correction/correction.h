@@ -120,6 +120,10 @@ class FutureCorrectionImpl : public torch::nn::Module {
   FutureOutput FromReduced(const torch::Tensor& c_t, const torch::Tensor& proprio,
                            const torch::Tensor& actions, const torch::Tensor& action_mask,
                            const torch::Tensor& delta);
+  // What the expert gets for predicted (or current) tokens mu [B, T', D] at delta [B]:
+  // mu + delta_embed(delta) under cfg.delta_tokens (delta clamped to [0, max_prefix_len]),
+  // else mu itself.
+  torch::Tensor ExpertTokens(const torch::Tensor& mu, const torch::Tensor& delta);
   // The regression target for training: reducer(H_{t+delta}) under no-grad.
   torch::Tensor Target(const torch::Tensor& future_hidden);
   void InitParameters(std::uint64_t seed, double std, bool faithful);
@@ -129,6 +133,7 @@ class FutureCorrectionImpl : public torch::nn::Module {
   Ffn proprio_encoder{nullptr};
   Ffn time_encoder{nullptr};
   FutureHead future_head{nullptr};
+  torch::nn::Embedding delta_embed{nullptr};  // cfg.delta_tokens only
   CorrectionConfig cfg;
 };
 TORCH_MODULE(FutureCorrection);

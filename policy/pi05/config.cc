@@ -47,7 +47,8 @@ void ReadCorrection(const YamlFields& f, CorrectionConfig& c) {
   f.RejectUnknown({"enabled", "num_tokens", "num_reducer_heads", "num_future_heads",
                    "action_embed_dim", "action_encoder_out_dim", "action_encoder_heads",
                    "proprio_embed_dim", "time_embed_dim", "time_fourier_dim", "ffn_multiplier",
-                   "max_prefix_len", "layer_norm_eps", "logvar_clip", "residual_mean"});
+                   "max_prefix_len", "layer_norm_eps", "logvar_clip", "residual_mean",
+                   "delta_tokens"});
   c.enabled = f.Get<bool>("enabled", c.enabled);
   c.num_tokens = f.Get<int>("num_tokens", c.num_tokens);
   c.num_reducer_heads = f.Get<int>("num_reducer_heads", c.num_reducer_heads);
@@ -63,6 +64,7 @@ void ReadCorrection(const YamlFields& f, CorrectionConfig& c) {
   c.layer_norm_eps = f.Get<double>("layer_norm_eps", c.layer_norm_eps);
   c.logvar_clip = f.Get<double>("logvar_clip", c.logvar_clip);
   c.residual_mean = f.Get<bool>("residual_mean", c.residual_mean);
+  c.delta_tokens = f.Get<bool>("delta_tokens", c.delta_tokens);
   FS_CHECK(c.num_tokens > 0, f.Where("num_tokens"), ": must be positive, got ", c.num_tokens);
   FS_CHECK(c.time_fourier_dim > 0 && c.time_fourier_dim % 2 == 0, f.Where("time_fourier_dim"),
            ": must be positive and even, got ", c.time_fourier_dim);

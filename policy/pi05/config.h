@@ -61,6 +61,12 @@ struct CorrectionConfig {
   // zero mean_head it predicts "no change", so training starts from the trivial predictor and
   // only has to learn the change; that matters at small delta, where the change is small.
   bool residual_mean = false;
+  // The expert's future tokens are mu + E[delta], a learned [max_prefix_len + 1, D] table of
+  // how far ahead of the prefix's images they lie (zero at init, so a checkpoint continued with
+  // it starts as the expert it was). Without it the expert must infer delta from the tokens;
+  // trained over delta ~ U{1..10}, it then aims its chunk at an average delta and does worst at
+  // small delta. Default false: Jetson-PI's expert has no delta input.
+  bool delta_tokens = false;
 };
 
 // How the correction module's predicted tokens enter the suffix (reference section 1.3).

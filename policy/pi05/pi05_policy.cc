@@ -356,6 +356,7 @@ std::vector<FuturePrediction> Pi05Policy::PredictFutureBatch(
       correction_->forward(all_hidden, torch::cat(states, 0).to(dev_.device),
                            actions.to(dev_.device), mask.to(dev_.device), delta.to(dev_.device));
   if (future_source_ == FutureSource::kCurrent) out.mu = out.current;
+  out.mu = correction_->ExpertTokens(out.mu, delta);
   torch::Tensor conf = correction::Confidence(out.logvar).to(torch::kCPU, torch::kDouble);
   for (int64_t b = 0; b < n; ++b) {
     FuturePrediction pred;

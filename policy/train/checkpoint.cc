@@ -210,9 +210,14 @@ void LoadCheckpointWeights(const CheckpointInfo& info, const pi05::Pi05Config& e
                            correction::FutureCorrectionImpl* correction) {
   CheckSameConfig(info, expected);
   LoadModelWeights(info, expected, model, 0);
-  if (correction != nullptr && info.has_correction)
+  if (correction != nullptr && info.has_correction) {
+    weights::LoadOptions o;
+    // A delta table the checkpoint does not have keeps its zero init (correction.delta_tokens).
+    if (correction->cfg.delta_tokens && !info.model_config.correction.delta_tokens)
+      o.allow_missing = {"delta_embed.*"};
     weights::LoadCheckpoint(*correction, info.dir + "/correction.safetensors",
-                            weights::Layout::kForesight);
+                            weights::Layout::kForesight, o);
+  }
 }
 
 std::unique_ptr<pi05::Pi05Policy> LoadTrainedPolicy(const std::string& dir,

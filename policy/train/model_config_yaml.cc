@@ -89,6 +89,7 @@ std::string ModelConfigToYaml(const pi05::Pi05Config& c) {
   e << YAML::Key << "layer_norm_eps" << YAML::Value << k.layer_norm_eps;
   e << YAML::Key << "logvar_clip" << YAML::Value << k.logvar_clip;
   e << YAML::Key << "residual_mean" << YAML::Value << k.residual_mean;
+  e << YAML::Key << "delta_tokens" << YAML::Value << k.delta_tokens;
   e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";

@@ -170,7 +170,7 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
   if (f.Has("correction")) {
     YamlFields k = f.Child("correction");
     k.RejectUnknown({"delta_max", "train_vlm", "confidence_loss", "confidence_lambda",
-                     "cache_hidden", "residual_mean", "train_reducer"});
+                     "cache_hidden", "residual_mean", "train_reducer", "delta_tokens"});
     c.delta_max = k.Get<int>("delta_max", c.delta_max);
     c.train_vlm = k.Get<bool>("train_vlm", c.train_vlm);
     c.train_reducer = k.Get<bool>("train_reducer", c.train_reducer);
@@ -182,6 +182,9 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
     c.residual_mean = k.Get<bool>("residual_mean", c.residual_mean);
     FS_CHECK(!c.residual_mean || c.mode == TrainMode::kCorrectionStage2, k.Where("residual_mean"),
              ": applies to mode correction2 only (stage 2 trains the head)");
+    c.delta_tokens = k.Get<bool>("delta_tokens", c.delta_tokens);
+    FS_CHECK(!c.delta_tokens || c.mode == TrainMode::kCorrectionStage1, k.Where("delta_tokens"),
+             ": applies to mode correction1 only (stage 1 trains the expert)");
     FS_CHECK(c.delta_max >= 1, k.Where("delta_max"), " must be >= 1");
     FS_CHECK(c.confidence_loss == "paper" || c.confidence_loss == "nll", k.Where("confidence_loss"),
              ": expected paper or nll, got '", c.confidence_loss, "'");
@@ -264,6 +267,7 @@ std::string TrainConfigToYaml(const TrainConfig& c) {
   e << YAML::Key << "confidence_lambda" << YAML::Value << c.confidence_lambda;
   e << YAML::Key << "cache_hidden" << YAML::Value << c.cache_hidden;
   e << YAML::Key << "residual_mean" << YAML::Value << c.residual_mean;
+  e << YAML::Key << "delta_tokens" << YAML::Value << c.delta_tokens;
   e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";

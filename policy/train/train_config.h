@@ -105,6 +105,9 @@ struct TrainConfig {
   // export). An init_from head that is not residual gets a zero mean_head, so training starts
   // at the "no change" predictor. Default false: Jetson-PI's direct prediction.
   bool residual_mean = false;
+  // Stage 1: give the expert the delta table (model correction.delta_tokens, saved with the
+  // export); an init_from checkpoint without one starts it at zero. Default false.
+  bool delta_tokens = false;
 };
 
 // Reads `path` with `overrides` ("a.b=value") applied; unknown fields and bad values throw

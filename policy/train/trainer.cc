@@ -141,6 +141,11 @@ void Trainer::BuildModels() {
   mcfg_ = pi05::LoadPi05Config(RepoPath(cfg_.model_config));
   if (cfg_.mode == TrainMode::kVlash) mcfg_.state_conditioning = true;
   if (cfg_.residual_mean) mcfg_.correction.residual_mean = true;
+  // A delta table, once trained, is kept by every later stage.
+  if (cfg_.delta_tokens ||
+      (!cfg_.init_from.empty() &&
+       ReadCheckpointInfo(cfg_.init_from).model_config.correction.delta_tokens))
+    mcfg_.correction.delta_tokens = true;
   tokenizer_ = text::LoadTokenizerConfig(RepoPath(cfg_.tokenizer_config));
   model_ = pi05::Pi05Model(mcfg_);
   model_->InitParameters({cfg_.seed, true});
@@ -163,6 +168,7 @@ void Trainer::BuildModels() {
              "mode correction2 and correction.residual_mean: true");
     pi05::Pi05Config load_cfg = mcfg_;
     load_cfg.correction.residual_mean = init_residual;
+    load_cfg.correction.delta_tokens = info.model_config.correction.delta_tokens;
     LoadCheckpointWeights(info, load_cfg, *model_, corr_ ? corr_.get() : nullptr);
     if (corr_ && mcfg_.correction.residual_mean && !init_residual) {
       torch::NoGradGuard no_grad;
@@ -211,14 +217,19 @@ void Trainer::SelectTrainable() {
         if ((vision && freeze_vision) || (vlm && freeze_vlm)) continue;
         take(kv.value());
       }
-      if (stage1 && cfg_.train_reducer)
+      if (stage1)
         for (auto& kv : corr_->named_parameters())
-          if (StartsWith(kv.key(), "token_reducer.")) take(kv.value());
+          if ((cfg_.train_reducer && StartsWith(kv.key(), "token_reducer.")) ||
+              StartsWith(kv.key(), "delta_embed."))
+            take(kv.value());
       break;
     }
     case TrainMode::kCorrectionStage2:
+      // The delta table belongs to the expert (stage 1): no stage-2 loss reaches it, so it
+      // would only decay.
       for (auto& kv : corr_->named_parameters())
-        if (!StartsWith(kv.key(), "token_reducer.")) take(kv.value());
+        if (!StartsWith(kv.key(), "token_reducer.") && !StartsWith(kv.key(), "delta_embed."))
+          take(kv.value());
       break;
   }
   FS_CHECK(!params_.empty(), "no trainable parameters");
@@ -276,7 +287,9 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
   torch::Tensor noise = pi05::SeededNormal(SeedFor({cfg_.seed, s, 0x401u}), {B, H, A}).to(device_);
   pi05::SuffixConditioning cond;
   if (mcfg_.state_conditioning) cond.state = ToTensor(b.state, {B, P}, device_);
+  torch::Tensor delta;  // stage 1: how far ahead of the images the future tokens lie
   if (cfg_.mode == TrainMode::kCorrectionStage1) {
+    delta = ToTensor(b.delta, {B}, device_);
     torch::Tensor h_f;
     if (cfg_.cache_prefix) {
       h_f = prefix_cache_.FutureHidden(b.samples, device_);
@@ -284,7 +297,7 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
       torch::NoGradGuard ng;
       h_f = model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, true)).hidden;
     }
-    cond.future = corr_->token_reducer->forward(h_f);
+    cond.future = corr_->ExpertTokens(corr_->token_reducer->forward(h_f), delta);
   }
   auto flow_loss = [&](const pi05::SuffixConditioning& c) {
     return cfg_.cache_prefix ? model_->FlowMatchingLoss(prefix_cache_.Rows(b.samples, device_),
@@ -307,7 +320,7 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
                             ? prefix_cache_.CurrentHidden(b.samples, device_)
                             : model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, false)).hidden;
     pi05::SuffixConditioning stale = cond;
-    stale.future = corr_->token_reducer->forward(h_t);
+    stale.future = corr_->ExpertTokens(corr_->token_reducer->forward(h_t), delta);
     aux = (flow_loss(stale) - loss.detach()).to(torch::kFloat32);
   }
   return {loss.to(torch::kFloat32), aux};

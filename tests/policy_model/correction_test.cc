@@ -1,6 +1,8 @@
+#include "policy/correction/correction.h"
+
 #include <gtest/gtest.h>
 
-#include "policy/correction/correction.h"
+#include "core/error.h"
 #include "tests/policy_model/test_util.h"
 
 namespace foresight::correction {
@@ -63,6 +65,38 @@ TEST(CorrectionTest, ResidualHeadStartsAtNoChange) {
   FutureOutput direct = f.m->forward(f.hidden, f.proprio, f.actions, f.mask, f.delta);
   EXPECT_LT(MaxAbsDiff(out.logvar, direct.logvar), 1e-12);  // the flag leaves logvar alone
   EXPECT_GT(MaxAbsDiff(out.mu, direct.mu), 1e-3);
+}
+
+// The delta table starts at zero (a continued expert sees the tokens it was trained on), adds
+// one learned row per delta, clamps delta to [0, max_prefix_len], and is absent without the flag.
+TEST(CorrectionTest, DeltaTokensAddOneRowPerDelta) {
+  Fixture f;
+  torch::NoGradGuard ng;
+  FutureOutput out = f.m->forward(f.hidden, f.proprio, f.actions, f.mask, f.delta);
+  EXPECT_FALSE(f.m->delta_embed);
+  EXPECT_TRUE(f.m->ExpertTokens(out.mu, f.delta).equal(out.mu));
+
+  f.cfg.correction.delta_tokens = true;
+  FutureCorrection d(f.cfg.correction, f.cfg.vlm.width, f.cfg.expert.width, f.cfg.action_dim,
+                     f.cfg.proprio_dim);
+  d->InitParameters(5, 0.1, /*faithful=*/false);
+  d->to(torch::kDouble);
+  ASSERT_TRUE(d->delta_embed);
+  const int rows = f.cfg.correction.max_prefix_len + 1;
+  EXPECT_EQ(d->delta_embed->weight.sizes(), (std::vector<int64_t>{rows, f.cfg.expert.width}));
+  EXPECT_EQ(d->delta_embed->weight.abs().max().item<double>(), 0.0);
+  EXPECT_TRUE(d->ExpertTokens(out.mu, f.delta).equal(out.mu));
+
+  d->delta_embed->weight.copy_(
+      torch::arange(rows, torch::kDouble).unsqueeze(1).expand({rows, f.cfg.expert.width}));
+  torch::Tensor delta = torch::tensor({0.0, 3.0, 99.0}, torch::kDouble);
+  torch::Tensor t = d->ExpertTokens(out.mu, delta) - out.mu;
+  EXPECT_NEAR(t[0].abs().max().item<double>(), 0.0, 1e-12);
+  EXPECT_NEAR(t[1].min().item<double>(), 3.0, 1e-12);
+  EXPECT_NEAR(t[1].max().item<double>(), 3.0, 1e-12);
+  EXPECT_NEAR(t[2].min().item<double>(), rows - 1, 1e-12);  // clamped to max_prefix_len
+  const torch::Tensor wrong = torch::zeros({2}, torch::kDouble);
+  EXPECT_THROW(d->ExpertTokens(out.mu, wrong), Error);
 }
 
 TEST(CorrectionTest, MaskedActionsAndPaddingLengthDoNotMatter) {

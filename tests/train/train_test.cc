@@ -5,10 +5,12 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "core/error.h"
 #include "core/paths.h"
+#include "policy/correction/correction.h"
 #include "policy/pi05/pi05_model.h"
 #include "policy/train/checkpoint.h"
 #include "policy/train/eval_correction.h"
@@ -179,6 +181,54 @@ TEST_F(TrainTest, ResidualMeanIsAStage2Option) {
     FAIL() << "residual_mean accepted for mode bc";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("correction2 only"), std::string::npos) << e.what();
+  }
+}
+
+// correction.delta_tokens continues a stage-1 checkpoint that has no delta table: the table
+// starts at zero and is trained with the expert; with train_reducer false the reducer (so the
+// stage-2 module's targets) stays bit for bit; stage 2 keeps the table as it found it.
+TEST_F(TrainTest, DeltaTokensContinueStage1AndSurviveStage2) {
+  Train(Config({"steps=4"}), *source_, Opts("bc"));
+  const std::string bc_dir = (dir_ / "bc/checkpoint").string();
+  Train(Config({"mode=correction1", "steps=4", "init_from=" + bc_dir}), *source_, Opts("s1"));
+  const std::string s1_dir = (dir_ / "s1/checkpoint").string();
+  EXPECT_FALSE(ReadCheckpointInfo(s1_dir).model_config.correction.delta_tokens);
+  RunSummary r =
+      Train(Config({"mode=correction1", "steps=6", "init_from=" + s1_dir, "optim.lr=1e-2",
+                    "correction.delta_tokens=true", "correction.train_reducer=false"}),
+            *source_, Opts("s1d"));
+  EXPECT_TRUE(r.finished);
+  const std::string d_dir = (dir_ / "s1d/checkpoint").string();
+  EXPECT_TRUE(ReadCheckpointInfo(d_dir).model_config.correction.delta_tokens);
+  auto corr_params = [](const std::string& dir) {
+    CheckpointInfo info = ReadCheckpointInfo(dir);
+    pi05::Pi05Model m(info.model_config);
+    const auto& c = info.model_config;
+    correction::FutureCorrection k(c.correction, c.vlm.width, c.expert.width, c.action_dim,
+                                   c.proprio_dim);
+    LoadCheckpointWeights(info, c, *m, k.get());
+    std::map<std::string, torch::Tensor> out;
+    for (auto& p : k->named_parameters()) out[p.key()] = p.value().detach().clone();
+    return out;
+  };
+  auto before = corr_params(s1_dir), after = corr_params(d_dir);
+  for (const auto& [name, value] : before) {
+    if (name.rfind("token_reducer.", 0) == 0) {
+      EXPECT_TRUE(value.equal(after.at(name))) << name;
+    }
+  }
+  ASSERT_EQ(after.count("delta_embed.weight"), 1u);
+  EXPECT_GT(after.at("delta_embed.weight").abs().max().item<double>(), 0.0);
+  EXPECT_NE(LoadTrainedPolicy(d_dir), nullptr);
+
+  Train(Config({"mode=correction2", "steps=4", "init_from=" + d_dir}), *source_, Opts("s2"));
+  auto s2 = corr_params((dir_ / "s2/checkpoint").string());
+  EXPECT_TRUE(s2.at("delta_embed.weight").equal(after.at("delta_embed.weight")));
+  try {
+    Config({"correction.delta_tokens=true"});
+    FAIL() << "delta_tokens accepted for mode bc";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("correction1 only"), std::string::npos) << e.what();
   }
 }
 
