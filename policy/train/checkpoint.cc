@@ -189,8 +189,10 @@ CheckpointInfo ReadCheckpointInfo(const std::string& dir_in) {
 void CheckSameConfig(const CheckpointInfo& info, const pi05::Pi05Config& expected_in,
                      bool model_weights_only) {
   pi05::Pi05Config expected = expected_in;
-  if (model_weights_only)
+  if (model_weights_only) {  // these two live in correction.safetensors
     expected.correction.residual_mean = info.model_config.correction.residual_mean;
+    expected.correction.delta_tokens = info.model_config.correction.delta_tokens;
+  }
   // Both sides re-emitted from parsed configs, so a field added after a checkpoint was written
   // compares as its default.
   const auto diff =
