@@ -30,3 +30,7 @@ optim:
 correction:
   delta_max: 10
   train_vlm: false
+  # The expert is told Delta (a learned table added to its future tokens; not in Jetson-PI):
+  # without it the expert aims at a middle offset and fails most at small Delta
+  # (results/foresight_delta_tokens/README.md). false gives Jetson-PI's expert.
+  delta_tokens: true
