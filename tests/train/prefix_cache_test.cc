@@ -150,15 +150,7 @@ TEST_F(PrefixCacheTest, Stage1TrainsOnCachedPrefixes) {
   Train(Config({"mode=correction1", "steps=6", "cache_prefix=true", "init_from=" + s1,
                 "correction.train_reducer=false"}),
         *source_, Opts("s1b"));
-  auto load = [](const std::string& dir) {
-    CheckpointInfo info = ReadCheckpointInfo(dir);
-    pi05::Pi05Model m(info.model_config);
-    const auto& c = info.model_config;
-    correction::FutureCorrection corr(c.correction, c.vlm.width, c.expert.width, c.action_dim,
-                                      c.proprio_dim);
-    LoadCheckpointWeights(info, c, *m, corr.get());
-    return std::make_pair(m, corr);
-  };
+  auto load = testing::LoadModelAndCorrection;
   auto [ma, ca] = load(s1);
   auto [mb, cb] = load((dir_ / "s1b/checkpoint").string());
   auto rb = cb->named_parameters(true);

@@ -11,9 +11,13 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/paths.h"
+#include "policy/correction/correction.h"
+#include "policy/pi05/pi05_model.h"
+#include "policy/train/checkpoint.h"
 #include "policy/train/trainer.h"
 #include "tests/train/fixture.h"
 
@@ -24,6 +28,18 @@ inline std::string ReadBytes(const std::string& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// A trained checkpoint's model and correction module, loaded as the trainer loads init_from.
+inline std::pair<pi05::Pi05Model, correction::FutureCorrection> LoadModelAndCorrection(
+    const std::string& dir) {
+  CheckpointInfo info = ReadCheckpointInfo(dir);
+  const auto& c = info.model_config;
+  pi05::Pi05Model m(c);
+  correction::FutureCorrection corr(c.correction, c.vlm.width, c.expert.width, c.action_dim,
+                                    c.proprio_dim);
+  LoadCheckpointWeights(info, c, *m, corr.get());
+  return {m, corr};
 }
 
 class TrainRunTest : public ::testing::Test {

@@ -201,14 +201,9 @@ TEST_F(TrainTest, DeltaTokensContinueStage1AndSurviveStage2) {
   const std::string d_dir = (dir_ / "s1d/checkpoint").string();
   EXPECT_TRUE(ReadCheckpointInfo(d_dir).model_config.correction.delta_tokens);
   auto corr_params = [](const std::string& dir) {
-    CheckpointInfo info = ReadCheckpointInfo(dir);
-    pi05::Pi05Model m(info.model_config);
-    const auto& c = info.model_config;
-    correction::FutureCorrection k(c.correction, c.vlm.width, c.expert.width, c.action_dim,
-                                   c.proprio_dim);
-    LoadCheckpointWeights(info, c, *m, k.get());
+    auto corr = testing::LoadModelAndCorrection(dir).second;
     std::map<std::string, torch::Tensor> out;
-    for (auto& p : k->named_parameters()) out[p.key()] = p.value().detach().clone();
+    for (auto& p : corr->named_parameters()) out[p.key()] = p.value().detach().clone();
     return out;
   };
   auto before = corr_params(s1_dir), after = corr_params(d_dir);
