@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "core/error.h"
@@ -141,10 +142,10 @@ void Trainer::BuildModels() {
   mcfg_ = pi05::LoadPi05Config(RepoPath(cfg_.model_config));
   if (cfg_.mode == TrainMode::kVlash) mcfg_.state_conditioning = true;
   if (cfg_.residual_mean) mcfg_.correction.residual_mean = true;
+  std::optional<CheckpointInfo> init;  // read once: it shapes the modules and fills them
+  if (!cfg_.init_from.empty()) init = ReadCheckpointInfo(cfg_.init_from);
   // A delta table, once trained, is kept by every later stage.
-  if (cfg_.delta_tokens ||
-      (!cfg_.init_from.empty() &&
-       ReadCheckpointInfo(cfg_.init_from).model_config.correction.delta_tokens))
+  if (cfg_.delta_tokens || (init && init->model_config.correction.delta_tokens))
     mcfg_.correction.delta_tokens = true;
   tokenizer_ = text::LoadTokenizerConfig(RepoPath(cfg_.tokenizer_config));
   model_ = pi05::Pi05Model(mcfg_);
@@ -156,8 +157,8 @@ void Trainer::BuildModels() {
                                          mcfg_.action_dim, mcfg_.proprio_dim);
     corr_->InitParameters(cfg_.seed, mcfg_.init_std, true);
   }
-  if (!cfg_.init_from.empty()) {
-    CheckpointInfo info = ReadCheckpointInfo(cfg_.init_from);
+  if (init) {
+    const CheckpointInfo& info = *init;
     // Stage 2 may turn a direct head residual (the weights have the same shapes).
     const bool init_residual = info.model_config.correction.residual_mean;
     // Stage 1 trains the reducer and expert only and passes the head on as it found it.
