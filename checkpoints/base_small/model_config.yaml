@@ -54,3 +54,4 @@ correction:
   layer_norm_eps: 9.9999999999999995e-07
   logvar_clip: 20
   residual_mean: false
+  delta_tokens: false

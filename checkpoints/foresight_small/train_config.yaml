@@ -1,17 +1,17 @@
-run: correction1_small
-mode: correction1
+run: correction2_small
+mode: correction2
 model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
-init_from: /tmp/fsc1/c1/checkpoint
+init_from: /tmp/c1ck
 export_base: checkpoints/base_small
-steps: 4400
-batch_size: 64
+steps: 30000
+batch_size: 128
 seed: 42
-workers: 14
+workers: 1
 prefetch_batches: 32
 torch_threads: 0
-device: auto
-bf16_autocast: true
+device: cpu
+bf16_autocast: false
 log_every: 50
 checkpoint_every: 1000
 export_dtype: f16
@@ -19,7 +19,7 @@ expert_only: false
 cache_prefix: false
 data:
   paths:
-    - /tmp/fsdata
+    - /tmp/dm
   max_tasks: 0
   max_episodes_per_task: 0
   held_out_episodes: 2
@@ -30,7 +30,7 @@ augment:
   brightness: 0.10000000000000001
   contrast: 0.10000000000000001
 optim:
-  lr: 0.00014999999999999999
+  lr: 0.00029999999999999997
   min_lr_ratio: 0.10000000000000001
   warmup_steps: 200
   beta1: 0.90000000000000002
@@ -44,9 +44,9 @@ vlash:
 correction:
   delta_max: 10
   train_vlm: false
-  train_reducer: false
+  train_reducer: true
   confidence_loss: paper
   confidence_lambda: 0.10000000000000001
   cache_hidden: true
-  residual_mean: false
+  residual_mean: true
   delta_tokens: false

@@ -4,7 +4,7 @@ model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
 init_from: checkpoints/vlash_small
 export_base: ""
-steps: 6500
+steps: 6000
 batch_size: 64
 seed: 42
 workers: 7
@@ -49,3 +49,4 @@ correction:
   confidence_lambda: 0.10000000000000001
   cache_hidden: true
   residual_mean: false
+  delta_tokens: false

@@ -23,8 +23,9 @@ expert_latency_steps: auto
 sync_latency_steps: [0]
 # Algorithm 1 skips the VLM when the confidence (the head's estimate of -L_pred) is above theta,
 # so theta lives on the shipped module's error scale: -1.5 is about its mean held-out error at
-# Delta = 1 (1.68, results/train/correction_eval.md), i.e. skip when the prediction is expected
-# to be as good as a one-step-ahead one. Recalibrate from that table when the module changes:
+# Delta = 1 (1.38 since 2026-12-23, 1.58 before; results/train/correction_eval.md), i.e. skip
+# when the prediction is expected to be as good as a one-step-ahead one. Recalibrate from that
+# table when the module changes (kept at -1.5 while the rule moves it by 0.1 or so):
 # at -0.5 (the value before 2026-12-15) the confidence almost never got above theta.
 theta: -1.5
 theta_ablation:
