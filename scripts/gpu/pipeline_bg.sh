@@ -2,7 +2,8 @@
 # Background half of scripts/gpu/pipeline.sh (started once, in its own process session, so it
 # outlives the device call that started it): demos -> BC || VLASH -> correction 1 -> 2 -> eval.
 # Stage time limits (minutes) come from the environment, sized so the whole chain fits one
-# 30-minute machine: FS_DEMO_MIN 7, FS_BC_MIN 7, FS_C1_MIN 3, FS_C2_MIN 3 (fractions allowed),
+# 30-minute machine: FS_DEMO_MIN 7, FS_BC_MIN 7, FS_C1_MIN 3, FS_C2_MIN 3 (fractions allowed;
+# a training limit includes its data loading, 2-3 minutes for 1,680 demos, and stage 2's cache pass),
 # FS_EVAL_S 120 for eval-correction (0 skips it), FS_DEMO_PER_TASK 50, and the base model's sync
 # eval FS_SYNC_INITS 10 (0 skips it), FS_SYNC_S 420, FS_SYNC_JOBS 12; FS_DEMO_PROCS 14 demo processes. A task's demos land
 # in its file only when all of them are done (a stage cut by its limit loses the unfinished
@@ -101,7 +102,18 @@ if [ "${FS_BC_ONLY:-0}" = 1 ]; then
   touch "$STATE/all.done"
   exit 0
 fi
-[ "${FS_SYNC_INITS:-10}" -gt 0 ] && [ -f "$STATE/bc_small.done" ] && sync_eval &
+# The sync eval waits for stage 1 to log its first steps: stage 1 first decodes every demo
+# (about 3 minutes for 1,680 demos, 1.9 GB), and on 2026-12-23 the eval's 12 processes beside
+# that loading left stage 1 1,207 steps of its 5 minutes.
+if [ "${FS_SYNC_INITS:-10}" -gt 0 ] && [ -f "$STATE/bc_small.done" ]; then
+  (
+    for _ in $(seq 60); do  # the first data row (the header comes first)
+      [ "$(wc -l <"$RUNS/correction1_small/log.csv" 2>/dev/null || echo 0)" -ge 2 ] && break
+      sleep 5
+    done
+    sync_eval
+  ) &
+fi
 train correction1_small "${FS_C1_MIN:-3}" correction --stage 1 \
   --config configs/train/correction_stage1.yaml --set "init_from=${FS_C1_INIT:-$BASE}" \
   --set "export_base=$BASE" ${FS_C1_STEPS:+--set "steps=$FS_C1_STEPS"}
