@@ -1,9 +1,9 @@
 # Resolved sweep config (every default explicit); rerun with
 #   foresight eval --config /work/main/out/default/config.resolved.yaml
 # source config: /work/main/configs/sweeps/default.yaml
-# git revision: 8598e89da8a1
-# machine: vm, 2 cores, Linux 6.18.44-fc-v4990 x86_64, OpenBLAS Haswell
-# started: 2026-12-22T15:00:53Z
+# git revision: 6f6c6871a577-dirty
+# machine: vm, 2 cores, Linux 6.18.44-fc-v5701 x86_64, OpenBLAS Haswell
+# started: 2026-12-23T19:27:02Z
 name: default
 seed: 0
 control_hz: 20
