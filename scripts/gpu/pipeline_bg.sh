@@ -103,7 +103,7 @@ if [ "${FS_BC_ONLY:-0}" = 1 ]; then
   exit 0
 fi
 # The sync eval waits for stage 1 to log its first steps: stage 1 first decodes every demo
-# (about 3 minutes for 1,680 demos, 1.9 GB), and on 2026-12-23 the eval's 12 processes beside
+# (2-3 minutes for 1,680 demos, 1.9 GB), and on 2026-12-23 the eval's 12 processes beside
 # that loading left stage 1 1,207 steps of its 5 minutes.
 if [ "${FS_SYNC_INITS:-10}" -gt 0 ] && [ -f "$STATE/bc_small.done" ]; then
   (
