@@ -28,6 +28,7 @@ struct CompareArgs {
   std::string base;
   std::string candidate;
   std::string out;
+  std::string gate = "all";
   CompareOptions options;
 };
 
@@ -43,8 +44,12 @@ void AddCompareCommand(CLI::App& root) {
                   "fall regresses)");
   cmd->add_option("--alpha", a->options.alpha,
                   "family-wise significance level over all rows, Holm-Bonferroni (default 0.05)");
+  cmd->add_option("--gate", a->gate,
+                  "which rows are gated: all (per suite and pooled, the default) or pooled (only "
+                  "the rows pooled over suites; more power for small runs)");
   cmd->add_option("--out", a->out, "also write the Markdown table to this file");
   cmd->callback([a] {
+    a->options.gate = ParseCompareGate(a->gate, "--gate");
     const CompareResult r = ComparePaired(LoadRun(a->base), LoadRun(a->candidate), a->options);
     const std::string md = RenderCompareMarkdown(r, a->options, a->base, a->candidate);
     std::printf("%s", md.c_str());

@@ -14,6 +14,10 @@
 # per_task.csv, metrics.csv, plots/). Then: git add results/full && git commit.
 #   FS_JOBS      worker threads (default 2)
 #   FS_BLOCK     init states per block (default 4; keep it a multiple of the batch size)
+#   FS_INITS_END stop before this init state (default 20): with scripts/gpu/full_sweep_fp32.sh
+#                running the later blocks on the GPU machine's cores, the VM keeps to its own
+#   results/full/shards/  shard logs that machine returned: copied into the run directory
+#                first, then folded into episodes.jsonl.gz by the pack step below
 #   FS_RERUN_CHANGED=1  after a checkpoint was retrained in place: the first eval sets the
 #                records of the methods it serves aside (run dir's superseded/) and runs them
 #                again, instead of refusing the run directory
@@ -39,10 +43,13 @@ if ! ls "$RUN"/episodes*.jsonl >/dev/null 2>&1 && [ -f "$REC/episodes.jsonl.gz" 
   [ -f "$REC/run_info.jsonl" ] && cp "$REC/run_info.jsonl" "$RUN/"
   echo "unpacked $(wc -l <"$RUN/episodes.jsonl") records into $RUN"
 fi
+for f in "$REC"/shards/episodes*.jsonl.gz; do  # a returned log is a superset of its last copy
+  [ -f "$f" ] && gunzip -c "$f" >"$RUN/$(basename "$f" .gz)"
+done
 
 if [ "${1:-}" != --report ]; then
   deadline=$(( $(date +%s) + ${FS_SWEEP_S:-7200} ))
-  for ((b = 0; b < INITS; b += BLOCK)); do
+  for ((b = 0; b < ${FS_INITS_END:-$INITS}; b += BLOCK)); do
     left=$(( deadline - $(date +%s) ))
     [ "$left" -gt 0 ] || break
     # a finished block is skipped in seconds: every one of its points is already recorded

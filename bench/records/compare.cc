@@ -23,12 +23,36 @@ std::unordered_map<std::string, const EpisodeRecord*> ByKey(const std::vector<Ep
   return out;
 }
 
-// Holm-Bonferroni: the i-th smallest of m p-values is scaled by (m - i), and the adjusted values
-// are made monotone, so that rejecting where adjusted < alpha controls the family-wise error.
-void HolmAdjust(std::vector<CompareRow>& rows) {
+// Tarone (1990): a row with n discordant pairs cannot reach a p-value below 0.5^n whatever
+// its outcome, so counting it in the family only dilutes the others (the main job's theta
+// ablation rows hold 4 episodes: p >= 1/16). The family is the rows able to reach alpha / K for
+// the smallest K that holds no more than K of them. It depends on which pairs are discordant,
+// not on which way they went, so under no change the gate keeps its family-wise error rate.
+void MarkTestable(std::vector<CompareRow>& rows, double alpha) {
+  std::vector<CompareRow*> gated;
+  for (CompareRow& r : rows) {
+    if (r.gated && r.paired > 0) gated.push_back(&r);
+  }
+  auto reachable = [](const CompareRow& r, double level) {
+    return McNemarDropPValue(r.lost + r.gained, 0) <= level;
+  };
+  size_t k = 1;
+  for (; k < gated.size(); ++k) {
+    const double level = alpha / static_cast<double>(k);
+    const auto able = std::count_if(gated.begin(), gated.end(),
+                                    [&](const CompareRow* r) { return reachable(*r, level); });
+    if (static_cast<size_t>(able) <= k) break;
+  }
+  for (CompareRow* r : gated) r->testable = reachable(*r, alpha / static_cast<double>(k));
+}
+
+// Holm-Bonferroni over the testable rows: the i-th smallest of m p-values is scaled by (m - i)
+// and the adjusted values are made monotone, so that rejecting where adjusted < alpha controls
+// the family-wise error.
+int HolmAdjust(std::vector<CompareRow>& rows) {
   std::vector<size_t> order;
   for (size_t i = 0; i < rows.size(); ++i) {
-    if (rows[i].paired > 0) order.push_back(i);
+    if (rows[i].testable) order.push_back(i);
   }
   std::stable_sort(order.begin(), order.end(),
                    [&](size_t a, size_t b) { return rows[a].p_drop < rows[b].p_drop; });
@@ -39,9 +63,16 @@ void HolmAdjust(std::vector<CompareRow>& rows) {
     running = std::max(running, std::min(1.0, (m - static_cast<double>(rank)) * row.p_drop));
     row.p_adjusted = running;
   }
+  return static_cast<int>(order.size());
 }
 
 }  // namespace
+
+CompareOptions::Gate ParseCompareGate(const std::string& value, const std::string& where) {
+  if (value == "all") return CompareOptions::Gate::kAll;
+  if (value == "pooled") return CompareOptions::Gate::kPooled;
+  throw Error(StrCat(where, ": expected all or pooled, got '", value, "'"));
+}
 
 double McNemarDropPValue(long long lost, long long gained) {
   FS_CHECK(lost >= 0 && gained >= 0, "McNemarDropPValue: counts must be >= 0, got ", lost, ", ",
@@ -128,11 +159,18 @@ CompareResult ComparePaired(const std::vector<EpisodeRecord>& base,
       out.rows.push_back(row);
     }
   }
-  for (CompareRow& row : out.rows) row.p_drop = McNemarDropPValue(row.lost, row.gained);
-  HolmAdjust(out.rows);
+  const bool pooled_only = options.gate == CompareOptions::Gate::kPooled && suites.size() > 1;
+  for (CompareRow& row : out.rows) {
+    row.p_drop = McNemarDropPValue(row.lost, row.gained);
+    row.gated = !pooled_only || row.suite == "all";
+    out.gated_rows += row.gated ? 1 : 0;
+  }
+  MarkTestable(out.rows, options.alpha);
+  out.family = HolmAdjust(out.rows);
   for (CompareRow& row : out.rows) {
     const double drop_points = 100.0 * (row.base_rate() - row.candidate_rate());
-    row.regression = row.p_adjusted < options.alpha && drop_points > options.max_drop_points;
+    row.regression =
+        row.testable && row.p_adjusted < options.alpha && drop_points > options.max_drop_points;
     out.regressions += row.regression ? 1 : 0;
   }
   return out;
@@ -149,8 +187,22 @@ std::string RenderCompareMarkdown(const CompareResult& result, const CompareOpti
                FormatNumber("%g", options.max_drop_points),
                " points and McNemar's exact one-sided p-value (losses against gains among the "
                "discordant pairs), Holm-adjusted over the ",
-               result.rows.size(), " rows, is below ", FormatNumber("%g", options.alpha),
-               ". Rows pool the Δ of a suite and method; suite \"all\" pools the suites.\n\n");
+               result.family, " rows that could show a fall, is below ",
+               FormatNumber("%g", options.alpha),
+               ". Rows pool the Δ of a suite and method; suite \"all\" pools the suites. A row "
+               "with too few discordant pairs to reach that level whatever their outcome is left "
+               "out of the family (Tarone 1990; Holm p \"-\", verdict \"too few pairs\").",
+               result.gated_rows < static_cast<int>(result.rows.size())
+                   ? " Only the pooled rows are gated (`--gate pooled`); the per-suite rows are "
+                     "shown, not gated."
+                   : "",
+               "\n\n");
+  if (result.family == 0) {
+    md +=
+        "**No row has enough discordant pairs to show a significant fall: this gate cannot "
+        "fail on these runs.** Run more episodes a row, or gate the pooled rows only "
+        "(`--gate pooled`).\n\n";
+  }
   md +=
       "| suite | method | paired | base % | candidate % | change (points) | lost | gained | "
       "p (drop) | Holm p | verdict |\n";
@@ -161,7 +213,11 @@ std::string RenderCompareMarkdown(const CompareResult& result, const CompareOpti
                  FormatNumber("%.1f", 100.0 * r.candidate_rate()), " | ",
                  FormatNumber("%+.1f", 100.0 * (r.candidate_rate() - r.base_rate())), " | ", r.lost,
                  " | ", r.gained, " | ", FormatNumber("%.3g", r.p_drop), " | ",
-                 FormatNumber("%.3g", r.p_adjusted), " | ", r.regression ? "**regression**" : "ok",
+                 r.testable ? FormatNumber("%.3g", r.p_adjusted) : std::string("-"), " | ",
+                 !r.gated       ? "not gated"
+                 : !r.testable  ? "too few pairs"
+                 : r.regression ? "**regression**"
+                                : "ok",
                  " |\n");
   }
   md += "\n";

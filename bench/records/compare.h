@@ -17,10 +17,20 @@ struct CompareOptions {
   // A row regresses only when its success rate falls by more than this many percentage points
   // (and the fall is significant). 0 = any significant fall.
   double max_drop_points = 0.0;
-  // Family-wise error rate over all rows (Holm-Bonferroni), so a gate over many suites and
-  // methods does not fail by chance once in every few runs of an unchanged policy.
+  // Family-wise error rate over the gated rows (Holm-Bonferroni, leaving out rows too small to
+  // ever reach it), so a gate over many suites and methods does not fail by chance once in every
+  // few runs of an unchanged policy.
   double alpha = 0.05;
+  // Which rows form the gate's family. kAll: every row, per suite and pooled. kPooled: only the
+  // pooled "all" rows (the per-suite rows of a single-suite run when there are none), the rest
+  // shown but not gated: a family of 6 instead of 30 keeps Holm from diluting a fall that a
+  // small run can only just show (a 48-episode column falling 19 points passed kAll).
+  enum class Gate { kAll, kPooled };
+  Gate gate = Gate::kAll;
 };
+
+// "all" or "pooled"; throws foresight::Error naming `where` and the value otherwise.
+CompareOptions::Gate ParseCompareGate(const std::string& value, const std::string& where);
 
 // One row: the paired episodes of one suite and method column (MethodColumn: a theta ablation
 // gets a row per threshold), pooled over Delta; suite "all" pools a column over the suites.
@@ -33,7 +43,9 @@ struct CompareRow {
   long long lost = 0;       // base succeeded, candidate failed
   long long gained = 0;     // base failed, candidate succeeded
   double p_drop = 1.0;      // McNemarDropPValue(lost, gained)
-  double p_adjusted = 1.0;  // Holm-adjusted over the rows
+  double p_adjusted = 1.0;  // Holm-adjusted over the testable rows; 1 for the others
+  bool gated = true;        // chosen by CompareOptions::gate
+  bool testable = false;    // gated, and enough discordant pairs to reach alpha (Tarone)
   bool regression = false;
 
   double base_rate() const { return paired == 0 ? 0.0 : double(base_successes) / paired; }
@@ -45,6 +57,8 @@ struct CompareResult {
   long long paired = 0;
   long long base_only = 0;       // episodes of the base run the candidate does not hold
   long long candidate_only = 0;  // and the other way round
+  int gated_rows = 0;
+  int family = 0;  // the testable rows: Holm's m
   int regressions = 0;
 };
 

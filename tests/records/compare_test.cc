@@ -102,15 +102,24 @@ TEST(ComparePaired, SwappedOutcomesAreNotARegression) {
   EXPECT_EQ(r.regressions, 0);
 }
 
+// 20 episodes of (suite, method) whose successes are inits [first, first + count).
+std::vector<EpisodeRecord> Window(const std::string& suite, const std::string& method, int first,
+                                  int count) {
+  std::vector<EpisodeRecord> out;
+  for (int i = 0; i < 20; ++i) out.push_back(Ep(suite, method, i, i >= first && i < first + count));
+  return out;
+}
+
 TEST(ComparePaired, HolmAdjustsOverRowsAndPoolsSuites) {
-  // Two suites x two methods; only spatial/sync gets worse (6 losses: p = 1/64).
+  // Two suites x two methods, base successes on inits 0-9. The candidate swaps them to 5-14
+  // (5 lost, 5 gained: no change, p = 0.62) except spatial/sync, which keeps only 0-1 (8 lost).
   std::vector<EpisodeRecord> base, cand;
   for (const char* suite : {"libero_spatial", "libero_object"}) {
     for (const char* method : {"sync", "vlash"}) {
-      auto b = Episodes(suite, method, 20, 10);
+      auto b = Window(suite, method, 0, 10);
       base.insert(base.end(), b.begin(), b.end());
       const bool worse = std::string(suite) == "libero_spatial" && std::string(method) == "sync";
-      auto c = Episodes(suite, method, 20, worse ? 4 : 10);
+      auto c = worse ? Window(suite, method, 0, 2) : Window(suite, method, 5, 10);
       cand.insert(cand.end(), c.begin(), c.end());
     }
   }
@@ -121,16 +130,102 @@ TEST(ComparePaired, HolmAdjustsOverRowsAndPoolsSuites) {
   EXPECT_EQ(r.rows[4].suite, "all");
   EXPECT_EQ(r.rows[4].method, "sync");
   EXPECT_EQ(r.rows[4].paired, 40);
-  EXPECT_EQ(r.rows[4].lost, 6);
-  // Both sync rows have p = 1/64; the other four have p = 1. Holm: the two smallest are
-  // scaled by 6 and 5, then made monotone, so both become 6/64.
-  EXPECT_NEAR(r.rows[0].p_adjusted, 6.0 / 64, 1e-12);
-  EXPECT_NEAR(r.rows[4].p_adjusted, 6.0 / 64, 1e-12);
+  EXPECT_EQ(r.rows[4].lost, 13);
+  EXPECT_EQ(r.rows[4].gained, 5);
+  EXPECT_EQ(r.family, 6);  // every row has 8 or more discordant pairs: 0.5^8 < 0.05 / 6
+  // spatial/sync: p = 1/256, the smallest, scaled by 6; all/sync: P(X >= 13 | 18) = 12616/2^18,
+  // scaled by 5; the rest reach 1
+  EXPECT_NEAR(r.rows[0].p_adjusted, 6.0 / 256, 1e-12);
+  EXPECT_NEAR(r.rows[4].p_drop, 12616.0 / 262144, 1e-12);
+  EXPECT_NEAR(r.rows[4].p_adjusted, 5 * 12616.0 / 262144, 1e-12);
   EXPECT_DOUBLE_EQ(r.rows[1].p_adjusted, 1.0);
-  EXPECT_EQ(r.regressions, 0);  // 0.094 > 0.05: not significant after six tests
-  CompareOptions loose;
-  loose.alpha = 0.1;
-  EXPECT_EQ(ComparePaired(base, cand, loose).regressions, 2);
+  EXPECT_TRUE(r.rows[0].regression);
+  EXPECT_EQ(r.regressions, 1);
+  CompareOptions strict;
+  strict.alpha = 0.01;  // 0.023 is not below it
+  EXPECT_EQ(ComparePaired(base, cand, strict).regressions, 0);
+}
+
+// Two suites x two methods; only spatial/sync gets worse (6 losses: p = 1/64); the other rows
+// are identical (no discordant pair).
+void TwoSuitesSpatialSyncWorse(std::vector<EpisodeRecord>* base, std::vector<EpisodeRecord>* cand) {
+  for (const char* suite : {"libero_spatial", "libero_object"}) {
+    for (const char* method : {"sync", "vlash"}) {
+      auto b = Episodes(suite, method, 20, 10);
+      base->insert(base->end(), b.begin(), b.end());
+      const bool worse = std::string(suite) == "libero_spatial" && std::string(method) == "sync";
+      auto c = Episodes(suite, method, 20, worse ? 4 : 10);
+      cand->insert(cand->end(), c.begin(), c.end());
+    }
+  }
+}
+
+TEST(ComparePaired, RowsThatCannotReachSignificanceLeaveTheFamily) {
+  std::vector<EpisodeRecord> base, cand;
+  TwoSuitesSpatialSyncWorse(&base, &cand);
+  const CompareResult r = ComparePaired(base, cand);
+  // Without discordant pairs the vlash rows can never fall significantly: Holm counts only the
+  // two sync rows, so 1/64 is scaled by 2 (Holm over all six gave 6/64 and passed the fall).
+  EXPECT_EQ(r.gated_rows, 6);
+  EXPECT_EQ(r.family, 2);
+  EXPECT_TRUE(r.rows[0].testable);
+  EXPECT_FALSE(r.rows[1].testable);
+  EXPECT_DOUBLE_EQ(r.rows[1].p_adjusted, 1.0);
+  EXPECT_NEAR(r.rows[0].p_adjusted, 2.0 / 64, 1e-12);
+  EXPECT_NEAR(r.rows[4].p_adjusted, 2.0 / 64, 1e-12);
+  EXPECT_EQ(r.regressions, 2);
+  const std::string md = RenderCompareMarkdown(r, CompareOptions{}, "a", "b");
+  EXPECT_NE(md.find("over the 2 rows that could show a fall"), std::string::npos) << md;
+  EXPECT_NE(md.find("| - | too few pairs |"), std::string::npos) << md;
+  // Four losses of four pairs (p = 1/16) can never pass alpha = 0.05: the gate says it cannot fail.
+  const CompareResult tiny =
+      ComparePaired(Episodes("s", "sync", 4, 4), Episodes("s", "sync", 4, 0));
+  EXPECT_EQ(tiny.family, 0);
+  EXPECT_EQ(tiny.regressions, 0);
+  EXPECT_NE(RenderCompareMarkdown(tiny, CompareOptions{}, "a", "b").find("this gate cannot fail"),
+            std::string::npos);
+}
+
+TEST(ComparePaired, PooledGateTestsOnlyThePooledRows) {
+  std::vector<EpisodeRecord> base, cand;
+  TwoSuitesSpatialSyncWorse(&base, &cand);
+  CompareOptions pooled;
+  pooled.gate = CompareOptions::Gate::kPooled;
+  const CompareResult r = ComparePaired(base, cand, pooled);
+  ASSERT_EQ(r.rows.size(), 6u);
+  EXPECT_EQ(r.gated_rows, 2);
+  EXPECT_EQ(r.family, 1);  // all/vlash has no discordant pair
+  EXPECT_TRUE(r.rows[4].gated);
+  EXPECT_NEAR(r.rows[4].p_adjusted, 1.0 / 64, 1e-12);
+  EXPECT_TRUE(r.rows[4].regression);
+  // spatial/sync falls as much but is only shown
+  EXPECT_FALSE(r.rows[0].gated);
+  EXPECT_NEAR(r.rows[0].p_drop, 1.0 / 64, 1e-12);
+  EXPECT_FALSE(r.rows[0].regression);
+  EXPECT_EQ(r.regressions, 1);
+  const std::string md = RenderCompareMarkdown(r, pooled, "a", "b");
+  EXPECT_NE(md.find("Only the pooled rows are gated"), std::string::npos) << md;
+  EXPECT_NE(md.find("| not gated |"), std::string::npos) << md;
+  EXPECT_NE(md.find("result: 1 regression (all/sync)"), std::string::npos) << md;
+  // a single suite has no pooled rows: its own rows are the gate
+  const auto one = Episodes("libero_spatial", "sync", 20, 10);
+  const auto worse = Episodes("libero_spatial", "sync", 20, 4);
+  const CompareResult single = ComparePaired(one, worse, pooled);
+  EXPECT_EQ(single.gated_rows, 1);
+  EXPECT_EQ(single.regressions, 1);
+}
+
+TEST(ComparePaired, GateNamesParse) {
+  EXPECT_EQ(ParseCompareGate("all", "--gate"), CompareOptions::Gate::kAll);
+  EXPECT_EQ(ParseCompareGate("pooled", "--gate"), CompareOptions::Gate::kPooled);
+  try {
+    ParseCompareGate("suites", "--gate");
+    FAIL() << "accepted 'suites'";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--gate: expected all or pooled, got 'suites'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ComparePaired, PairsByKeyAndCountsTheRest) {
