@@ -184,8 +184,18 @@ std::string RenderWilsonMarkdown(const std::vector<EpisodeRecord>& recs) {
 ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) {
   FS_CHECK(fs::is_directory(dir), dir, ": no such run directory");
   ReportOutputs out;
-  const std::vector<EpisodeRecord> all = ReadRunRecords(dir);
+  std::vector<EpisodeRecord> all = ReadRunRecords(dir);
   FS_CHECK(!all.empty(), dir, ": no episode records (episodes*.jsonl) to report");
+  if (!options.inits.IsAll()) {
+    all.erase(std::remove_if(
+                  all.begin(), all.end(),
+                  [&](const EpisodeRecord& r) { return !options.inits.Contains(r.init_index); }),
+              all.end());
+    FS_CHECK(!all.empty(), dir, ": no episode records of init states ", options.inits.ToString(),
+             " to report");
+  }
+  const std::string dest = options.out_dir.empty() ? dir : options.out_dir;
+  fs::create_directories(dest);
   out.episodes = static_cast<long long>(all.size());
   std::optional<SweepConfig> config;
   const std::string cfg = dir + "/config.resolved.yaml";
@@ -199,6 +209,7 @@ ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) 
     std::set<std::string> recorded;
     for (const auto& r : all) recorded.insert(EpisodeKey(r));
     for (const auto& p : ExpandSweep(*config)) {
+      if (!options.inits.Contains(p.spec.init_index)) continue;
       ++out.expected;
       out.covered += recorded.count(PointKey(p)) > 0 ? 1 : 0;
     }
@@ -211,22 +222,23 @@ ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) 
   TableOptions topt;
   topt.methods = {"vlash", "rtc", "foresight", "foresight_sched", "naive_async"};
   out.table_markdown = RenderTableMarkdown(main, topt);
-  Write(dir + "/table1.md", out.table_markdown, out);
-  Write(dir + "/table1.csv", RenderTableCsv(main, topt), out);
+  Write(dest + "/table1.md", out.table_markdown, out);
+  Write(dest + "/table1.csv", RenderTableCsv(main, topt), out);
   std::string per_task_csv, metrics_csv;
   const std::string per_task = PerTaskMarkdown(main, per_task_csv);
-  Write(dir + "/per_task.csv", per_task_csv, out);
+  Write(dest + "/per_task.csv", per_task_csv, out);
   const std::string metrics = MetricsMarkdown(all, metrics_csv);
-  Write(dir + "/metrics.csv", metrics_csv, out);
+  Write(dest + "/metrics.csv", metrics_csv, out);
   const std::string wilson = RenderWilsonMarkdown(main);
 
-  WritePlots(main, all, config, dir + "/plots", options, out);
+  WritePlots(main, all, config, dest + "/plots", options, out);
 
   std::string md = "# Evaluation report: " + fs::path(dir).filename().string() + "\n\n";
   if (config) {
     md += StrCat("Config: `config.resolved.yaml` (policy `", config->policy.name, "`, control ",
                  config->control_hz, " Hz, main θ = ", config->theta, "). ");
   }
+  if (!options.inits.IsAll()) md += StrCat("Init states ", options.inits.ToString(), " only. ");
   md += StrCat(out.episodes, " episodes");
   if (out.covered < out.expected) {
     md += StrCat(": a partial run, ", out.covered, " of the config's ", out.expected, " (",
@@ -250,7 +262,7 @@ ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) 
     }
   }
   for (const auto& w : out.warnings) md += "> warning: " + w + "\n\n";
-  out.markdown = dir + "/report.md";
+  out.markdown = dest + "/report.md";
   Write(out.markdown, md, out);
   return out;
 }

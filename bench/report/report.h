@@ -19,6 +19,11 @@ namespace foresight {
 struct ReportOptions {
   bool plots = true;  // run gnuplot (skipped with a warning when it is missing)
   std::string gnuplot = "gnuplot";
+  // Only the records (and config points) of these init states: the complete block of a sweep
+  // filled coarse to fine, whose suite averages weigh every task alike (default: all).
+  InitRange inits;
+  // Where the report goes (created); empty = the run directory itself.
+  std::string out_dir;
 };
 
 struct ReportOutputs {

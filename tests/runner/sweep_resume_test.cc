@@ -433,6 +433,21 @@ TEST(SweepResume, InitRangesPartitionTheSweep) {
     EXPECT_EQ(RunSweep(c, o).ran, high) << batch;
     EXPECT_EQ(Lines(parts), Lines(whole)) << batch;
     EXPECT_EQ(WriteReport(parts).covered, low + high);
+    // one block's report, written elsewhere: complete for that block, every task weighed alike
+    ReportOptions block;
+    block.plots = false;
+    block.inits = ParseInitRange("0:2");
+    block.out_dir = root + "/block_" + batch;
+    const ReportOutputs b = WriteReport(parts, block);
+    EXPECT_EQ(b.episodes, low);
+    EXPECT_EQ(b.expected, low);
+    EXPECT_EQ(b.covered, low);
+    EXPECT_EQ(b.markdown, block.out_dir + "/report.md");
+    EXPECT_TRUE(std::filesystem::exists(block.out_dir + "/table1.md"));
+    block.inits = ParseInitRange("10:");  // no such init state: a clear error, nothing written
+    block.out_dir = root + "/none_" + batch;
+    EXPECT_THROW(WriteReport(parts, block), Error);
+    EXPECT_FALSE(std::filesystem::exists(block.out_dir));
   }
   EXPECT_EQ(ParseInitRange("3:7").begin, 3);
   EXPECT_EQ(ParseInitRange("3:7").end, 7);
