@@ -46,6 +46,10 @@ fi
 for f in "$REC"/shards/episodes*.jsonl.gz; do  # a returned log is a superset of its last copy
   [ -f "$f" ] && gunzip -c "$f" >"$RUN/$(basename "$f" .gz)"
 done
+if [ -f "$REC/shards/run_info.gpu.jsonl" ]; then  # that machine's invocations, each line once
+  touch "$RUN/run_info.jsonl"
+  grep -vxFf "$RUN/run_info.jsonl" "$REC/shards/run_info.gpu.jsonl" >>"$RUN/run_info.jsonl"
+fi
 
 if [ "${1:-}" != --report ]; then
   deadline=$(( $(date +%s) + ${FS_SWEEP_S:-7200} ))

@@ -38,6 +38,8 @@ if [ ! -d "$RUN" ]; then  # a cold machine: seed with everything recorded so far
     [ -f "$f" ] && gunzip -c "$f" >"$RUN/$(basename "$f" .gz)"
   done
   cp "$REC/config.resolved.yaml" "$REC/policy_fingerprints.yaml" "$RUN/"
+  # this machine's earlier invocations, so the returned run_info keeps them
+  [ -f "$REC/shards/run_info.gpu.jsonl" ] && cp "$REC/shards/run_info.gpu.jsonl" "$RUN/run_info.jsonl"
 fi
 count() { cat "$RUN"/episodes*.jsonl | sort -u | wc -l; }
 before=$(count)
