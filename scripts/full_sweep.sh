@@ -11,7 +11,8 @@
 # flight finish and are recorded, run_info.jsonl marks the invocation "interrupted", and the
 # next call resumes after them; were it killed, a half-written last line would be dropped on
 # resume and unfinished groups run again), packs the records back into results/full/ and writes the report of what is there (report.md, table1.*,
-# per_task.csv, metrics.csv, plots/). Then: git add results/full && git commit.
+# per_task.csv, metrics.csv, plots/), and that of init states 0-3 alone in block_0-3/.
+# Then: git add results/full && git commit.
 #   FS_JOBS      worker threads (default 2)
 #   FS_BLOCK     init states per block (default 4; keep it a multiple of the batch size)
 #   FS_INITS_END stop before this init state (default 20): with scripts/gpu/full_sweep_fp32.sh
@@ -78,4 +79,9 @@ cp "$RUN/config.resolved.yaml" "$RUN/policy_fingerprints.yaml" "$REC/"
 rm -rf "$REC/plots"
 cp -r "$RUN"/report.md "$RUN"/table1.md "$RUN"/table1.csv "$RUN"/per_task.csv \
   "$RUN"/metrics.csv "$RUN"/plots "$REC/"
+# The first block alone (init states 0..BLOCK-1 of every task), complete before the rest: its
+# suite averages weigh every task alike, unlike a table of unevenly filled later blocks.
+first="block_0-$((BLOCK - 1))"
+"$BIN" report "$RUN" --inits "0:$BLOCK" --out "$RUN/$first" || exit 1
+rm -rf "${REC:?}/$first" && cp -r "$RUN/$first" "$REC/"
 echo "results/full: $(gunzip -c "$REC/episodes.jsonl.gz" | wc -l) of 38,400 episodes"
