@@ -12,11 +12,7 @@ OUT="${OUT:-/tmp/out}"
 mkdir -p "$OUT"
 source scripts/gpu/env.sh
 echo "cores: $(nproc)  gdb: $(command -v gdb || echo none)"
-cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DFORESIGHT_BUILD_TESTS=OFF -DFORESIGHT_BUILD_BENCH=OFF "${FS_GL_ARGS[@]}" >/tmp/cmake.log 2>&1 ||
-  { tail -30 /tmp/cmake.log; exit 1; }
-cmake --build build-gpu -j16 --target foresight >/tmp/build.log 2>&1 ||
-  { grep -E "error|FAILED" /tmp/build.log | head -30; exit 1; }
+fs_build_gpu -DFORESIGHT_BUILD_TESTS=OFF -DFORESIGHT_BUILD_BENCH=OFF foresight || exit 1
 echo "build: $(( $(date +%s) - T0 )) s"
 end=$(( $(date +%s) + PROBE_S ))
 crashes=0

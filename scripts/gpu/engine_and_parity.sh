@@ -9,15 +9,11 @@ mkdir -p "$OUT"
 T0=$(date +%s)
 BUDGET_S=${BUDGET_S:-470}
 source scripts/gpu/env.sh
-cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release -DFORESIGHT_WITH_CUDA=ON \
-  "${FS_GL_ARGS[@]}" >/tmp/cfg.log 2>&1 || tail -20 /tmp/cfg.log
-cmake --build build-gpu -j16 --target foresight policy_engine_test engine_bench -- -k 0 \
-  >/tmp/build.log 2>&1 || grep -E "error|FAILED" /tmp/build.log | head -30
+fs_build_gpu -k -DFORESIGHT_WITH_CUDA=ON foresight policy_engine_test engine_bench
 echo "build: $(( $(date +%s) - T0 )) s"
 FS=build-gpu/app/foresight
 if [ ! -x "$FS" ]; then
-  cmake -S . -B build-gpu-plain -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}" >/dev/null &&
-    cmake --build build-gpu-plain -j16 --target foresight 2>&1 | tail -3
+  FS_BUILD_LOGS=/tmp/plain fs_build_gpu -B build-gpu-plain foresight
   FS=build-gpu-plain/app/foresight
 fi
 DUMP=/tmp/fs_parity/parity_dump.safetensors

@@ -31,11 +31,9 @@ GPU_NAME="$(nvidia-smi --query-gpu=name --format=csv,noheader | head -1)"
 PI05_ARGS=(--config configs/model/pi05.yaml --cameras 2 --prompt-len 48 --valid-tokens 12 --steps 10)
 
 # --- build ------------------------------------------------------------------------------------
-step configure 120 cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release \
-  -DFORESIGHT_WITH_CUDA=ON "${FS_GL_ARGS[@]}"
-# -k 0: a target that fails to compile does not stop the others.
-step build 300 cmake --build build-gpu -j16 --target foresight policy_engine_test engine_bench \
-  -- -k 0
+# -k: a target that fails to compile does not stop the others.
+step build 420 bash scripts/gpu/build.sh -k -DFORESIGHT_WITH_CUDA=ON foresight policy_engine_test \
+  engine_bench
 FS=build-gpu/app/foresight
 [ -x "$FS" ] || FS="$(find build-gpu -type f -name foresight -perm -u+x | head -1)"
 

@@ -30,3 +30,27 @@ if [ ! -e "$FS_DEPS/usr/lib/x86_64-linux-gnu/libOSMesa.so.8" ]; then
               -DOPENGL_glx_LIBRARY="$FS_DEPS/usr/lib/x86_64-linux-gnu/libOpenGL.so.0"
               -DOPENGL_INCLUDE_DIR="$FS_DEPS/usr/include")
 fi
+
+# fs_build_gpu [-B DIR] [-k] [-DVAR=VALUE]... TARGET...
+# Configures DIR (default build-gpu: Ninja, Release, FS_GL_ARGS, then the -D given) and builds the
+# TARGETs on every core, logs in $FS_BUILD_LOGS (default /tmp: cmake.log, build.log). -k: a target
+# that fails to compile does not stop the others (ninja -k 0), for calls that measure whatever
+# built. On failure it prints the log's errors and returns 1; the caller decides whether that
+# ends its call. scripts/gpu/build.sh runs it as a command (for `timeout` and step.sh).
+fs_build_gpu() {
+  local dir=build-gpu keep=() defs=() logs="${FS_BUILD_LOGS:-/tmp}"
+  while [ $# -gt 0 ]; do
+    case "$1" in
+      -B) dir="$2"; shift 2 ;;
+      -k) keep=(-- -k 0); shift ;;
+      -D*) defs+=("$1"); shift ;;
+      *) break ;;
+    esac
+  done
+  [ $# -gt 0 ] || { echo "fs_build_gpu: no target named"; return 2; }
+  mkdir -p "$logs"
+  cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}" "${defs[@]}" \
+    >"$logs/cmake.log" 2>&1 || { tail -30 "$logs/cmake.log"; return 1; }
+  cmake --build "$dir" -j"$(nproc)" --target "$@" "${keep[@]}" >"$logs/build.log" 2>&1 ||
+    { grep -E "error|FAILED" "$logs/build.log" | head -30; return 1; }
+}

@@ -50,10 +50,7 @@ for c in base_small vlash_small foresight_small; do
   [ -f "checkpoints/$c/model.safetensors" ] || { echo "checkpoints/$c is not in the tree"; exit 1; }
 done
 if [ ! -x build-gpu/app/foresight ]; then
-  cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}" \
-    >/tmp/cmake.log 2>&1 || { tail -30 /tmp/cmake.log; exit 1; }
-  cmake --build build-gpu -j16 --target foresight >/tmp/build.log 2>&1 ||
-    { grep -E "error" /tmp/build.log | head -20; exit 1; }
+  fs_build_gpu foresight || exit 1
   echo "build: $(( $(date +%s) - T0 )) s"
 fi
 [ -d "$RUN" ] || unpack

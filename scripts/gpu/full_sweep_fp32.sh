@@ -25,10 +25,7 @@ source scripts/gpu/env.sh
 T0=$(date +%s)
 echo "render backend: ${FORESIGHT_GL:-osmesa}; $(nproc) cores"
 if [ ! -x build-gpu/app/foresight ]; then
-  cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}" \
-    >/tmp/cmake.log 2>&1 || { tail -30 /tmp/cmake.log; exit 1; }
-  cmake --build build-gpu -j"$(nproc)" --target foresight >/tmp/build.log 2>&1 ||
-    { grep -E "error" /tmp/build.log | head -20; exit 1; }
+  fs_build_gpu foresight || exit 1
   echo "build: $(( $(date +%s) - T0 )) s"
 fi
 if [ ! -d "$RUN" ]; then  # a cold machine: seed with everything recorded so far

@@ -25,10 +25,8 @@ python3 -c 'import torch,transformers;print("torch",torch.__version__,"cuda",tor
 GPU_NAME="$(nvidia-smi --query-gpu=name --format=csv,noheader | head -1)"
 
 # --- build ------------------------------------------------------------------------------------
-step configure 120 cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}"
-# -k 0: a target that fails to compile does not stop the others.
-step build 300 cmake --build build-gpu -j16 --target foresight policy_device_test \
-  policy_model_test -- -k 0
+# -k: a target that fails to compile does not stop the others.
+step build 420 bash scripts/gpu/build.sh -k foresight policy_device_test policy_model_test
 FS=build-gpu/app/foresight
 [ -x "$FS" ] || FS="$(find build-gpu -type f -name foresight -perm -u+x | head -1)"
 echo "foresight binary: ${FS:-none}"

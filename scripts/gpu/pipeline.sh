@@ -35,13 +35,10 @@ checked=0  # 1 when this call ran the model check (it used the call's time)
 if [ ! -f "$STATE/started" ]; then
   nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
   echo "cores: $(nproc)  git: $(git rev-parse --short HEAD 2>/dev/null || echo '?')  gdb: $(command -v gdb || echo none)"
-  cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}" >"$STATE/cmake.log" 2>&1 ||
-    { tail -30 "$STATE/cmake.log"; exit 1; }
   t=$(date +%s)
   targets=(foresight)  # the CUDA tests only when the model check runs (saves build time)
   [ "${FS_SKIP_MODEL_CHECK:-0}" != 1 ] && targets+=(policy_device_test policy_model_test)
-  cmake --build build-gpu -j16 --target "${targets[@]}" -- -k 0 \
-    >"$STATE/build.log" 2>&1 || { grep -E "error|FAILED" "$STATE/build.log" | head -30; }
+  FS_BUILD_LOGS="$STATE" fs_build_gpu -k "${targets[@]}"
   echo "build: $(( $(date +%s) - t )) s"
   [ -x build-gpu/app/foresight ] || { tail -40 "$STATE/build.log"; exit 1; }
   touch "$STATE/started"

@@ -8,6 +8,5 @@ g++ --version | head -1; cmake --version | head -1; which ninja pkg-config
 for l in libOSMesa.so.8 libmujoco.so.2.2.2 libyaml-cpp.so.0.7 libhdf5_serial.so.103; do
   echo "== ldd $l"; ldd "$FS_DEPS/usr/lib/x86_64-linux-gnu/$l" | grep "not found"
 done
-cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}" 2>&1 | tail -15
-cmake --build build-gpu -j16 2>&1 | tail -15
+fs_build_gpu all && echo "build ok"
 (cd build-gpu && ctest 2>&1 | tail -5)

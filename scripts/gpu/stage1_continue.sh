@@ -24,10 +24,7 @@ stamp() { echo "[$(date -u +%T)] $*"; }
 nvidia-smi --query-gpu=name,memory.total --format=csv,noheader
 echo "cores: $(nproc)  git: $(git rev-parse --short HEAD 2>/dev/null || echo '?')"
 if [ ! -x "$FS" ]; then
-  cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}" >"$STATE/cmake.log" 2>&1 ||
-    { tail -30 "$STATE/cmake.log"; exit 1; }
-  cmake --build build-gpu -j16 --target foresight >"$STATE/build.log" 2>&1 ||
-    { grep -E "error|FAILED" "$STATE/build.log" | head -30; exit 1; }
+  FS_BUILD_LOGS="$STATE" fs_build_gpu foresight || exit 1
   stamp "build: $(( $(date +%s) - T0 )) s"
 fi
 

@@ -15,9 +15,7 @@ nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader
 python3 scripts/gpu/egl_probe.py >"$OUT/egl.txt" 2>&1
 echo "egl probe rc $?"; tail -4 "$OUT/egl.txt"
 t=$(date +%s)
-cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}" >/tmp/cmake.log 2>&1 ||
-  { tail -30 /tmp/cmake.log; exit 1; }
-cmake --build build-gpu -j16 --target foresight >/tmp/build.log 2>&1 || { grep -E "error" /tmp/build.log | head; exit 1; }
+fs_build_gpu foresight || exit 1
 echo "build: $(( $(date +%s) - t )) s"
 n=${PROBE_PROCS:-12}
 cfg=/tmp/sweep_probe.yaml

@@ -22,11 +22,7 @@ mkdir -p "$OUT/train" "$RUNS"
 left_min() { echo $(( BUDGET_MIN - ($(date +%s) - T0) / 60 )); }
 
 build() {
-  if [ ! -f build-gpu/build.ninja ]; then
-    cmake -S . -B build-gpu -G Ninja -DCMAKE_BUILD_TYPE=Release "${FS_GL_ARGS[@]}" 2>&1 | tail -3
-  fi
-  cmake --build build-gpu -j16 --target foresight 2>&1 | tail -3
-  test -x "$FS" || { echo "build failed"; exit 1; }
+  fs_build_gpu foresight && test -x "$FS" || { echo "build failed"; exit 1; }
 }
 
 demos() {
