@@ -15,6 +15,7 @@
 # Then: git add results/full && git commit.
 #   FS_JOBS      worker threads (default 2)
 #   FS_BLOCK     init states per block (default 4; keep it a multiple of the batch size)
+#   FS_INITS_START start at this init state (default 0; a multiple of FS_BLOCK)
 #   FS_INITS_END stop before this init state (default 20): with scripts/gpu/full_sweep_fp32.sh
 #                running the later blocks on the GPU machine's cores, the VM keeps to its own
 #   results/full/shards/  shard logs that machine returned: copied into the run directory
@@ -54,7 +55,7 @@ fi
 
 if [ "${1:-}" != --report ]; then
   deadline=$(( $(date +%s) + ${FS_SWEEP_S:-7200} ))
-  for ((b = 0; b < ${FS_INITS_END:-$INITS}; b += BLOCK)); do
+  for ((b = ${FS_INITS_START:-0}; b < ${FS_INITS_END:-$INITS}; b += BLOCK)); do
     left=$(( deadline - $(date +%s) ))
     [ "$left" -gt 0 ] || break
     # a finished block is skipped in seconds: every one of its points is already recorded
