@@ -20,20 +20,23 @@ void AddReportCommand(CLI::App& root) {
   cmd->add_option("run_dir", *dir, "run directory (results/<name>)")->required();
   cmd->add_flag("--no-plots", *no_plots, "tables only (no gnuplot)");
   cmd->add_option("--inits", *inits,
-                  "only init states A:B (A:, all) of every task, e.g. a sweep's complete block "
+                  "only init states A:B (A:, all) of every task, e.g. a sweep's complete block; "
+                  "balanced: per suite, the longest prefix 0:K with every point recorded "
                   "(default all)");
   cmd->add_option("--out", *out_dir, "write the report here instead of into run_dir");
   cmd->callback([dir, no_plots, inits, out_dir] {
     ReportOptions o;
     o.plots = !*no_plots;
     try {
-      o.inits = ParseInitRange(*inits);
+      o.balanced = *inits == "balanced";
+      if (!o.balanced) o.inits = ParseInitRange(*inits);
     } catch (const Error& e) {
-      throw Error(StrCat("--inits: ", e.what()));
+      throw Error(StrCat("--inits: ", e.what(), "; or balanced"));
     }
     o.out_dir = *out_dir;
     const ReportOutputs r = WriteReport(*dir, o);
     std::printf("%s\n", r.table_markdown.c_str());
+    for (const auto& [suite, k] : r.prefix) std::printf("%s: init states 0:%d\n", suite.c_str(), k);
     for (const auto& f : r.files) std::printf("wrote %s\n", f.c_str());
     for (const auto& w : r.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
   });

@@ -11,7 +11,9 @@
 # flight finish and are recorded, run_info.jsonl marks the invocation "interrupted", and the
 # next call resumes after them; were it killed, a half-written last line would be dropped on
 # resume and unfinished groups run again), packs the records back into results/full/ and writes the report of what is there (report.md, table1.*,
-# per_task.csv, metrics.csv, plots/), and that of init states 0-3 alone in block_0-3/.
+# per_task.csv, metrics.csv, plots/), that of init states 0-3 alone in block_0-3/, and the
+# balanced one in balanced/ (`report --inits balanced`: per suite, its longest fully recorded
+# prefix of init states, so a suite filled further than the others reports all it has).
 # Then: git add results/full && git commit.
 #   FS_JOBS      worker threads (default 2)
 #   FS_BLOCK     init states per block (default 4; keep it a multiple of the batch size)
@@ -85,4 +87,6 @@ cp -r "$RUN"/report.md "$RUN"/table1.md "$RUN"/table1.csv "$RUN"/per_task.csv \
 first="block_0-$((BLOCK - 1))"
 "$BIN" report "$RUN" --inits "0:$BLOCK" --out "$RUN/$first" || exit 1
 rm -rf "${REC:?}/$first" && cp -r "$RUN/$first" "$REC/"
+"$BIN" report "$RUN" --inits balanced --out "$RUN/balanced" || exit 1
+rm -rf "${REC:?}/balanced" && cp -r "$RUN/balanced" "$REC/"
 echo "results/full: $(gunzip -c "$REC/episodes.jsonl.gz" | wc -l) of 38,400 episodes"

@@ -47,6 +47,27 @@ struct Agg {
   double Mean(double s) const { return n ? s / n : 0.0; }
 };
 
+// suite of a task id "libero_goal/07_turn_on_stove"
+std::string SuiteOfTask(const std::string& task_id) { return task_id.substr(0, task_id.find('/')); }
+
+// Per suite of `points`, the largest K such that every point with init index < K is recorded.
+std::map<std::string, int> CompletePrefixes(const std::vector<SweepPoint>& points,
+                                            const std::set<std::string>& recorded) {
+  std::map<std::string, int> first_missing, inits;
+  for (const auto& p : points) {
+    const std::string suite = SuiteOfTask(p.spec.task_id);
+    inits[suite] = std::max(inits[suite], p.spec.init_index + 1);
+    if (recorded.count(PointKey(p)) > 0) continue;
+    auto [it, fresh] = first_missing.emplace(suite, p.spec.init_index);
+    if (!fresh) it->second = std::min(it->second, p.spec.init_index);
+  }
+  for (auto& [suite, k] : inits) {
+    const auto it = first_missing.find(suite);
+    if (it != first_missing.end()) k = it->second;
+  }
+  return inits;
+}
+
 const std::vector<std::string> kOrder = {"sync",      "vlash",           "rtc",
                                          "foresight", "foresight_sched", "naive_async"};
 
@@ -183,40 +204,54 @@ std::string RenderWilsonMarkdown(const std::vector<EpisodeRecord>& recs) {
 
 ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) {
   FS_CHECK(fs::is_directory(dir), dir, ": no such run directory");
+  FS_CHECK(!options.balanced || options.inits.IsAll(), dir,
+           ": a balanced report takes its init states per suite, not --inits ",
+           options.inits.ToString());
   ReportOutputs out;
   std::vector<EpisodeRecord> all = ReadRunRecords(dir);
   FS_CHECK(!all.empty(), dir, ": no episode records (episodes*.jsonl) to report");
-  if (!options.inits.IsAll()) {
-    all.erase(std::remove_if(
-                  all.begin(), all.end(),
-                  [&](const EpisodeRecord& r) { return !options.inits.Contains(r.init_index); }),
-              all.end());
-    FS_CHECK(!all.empty(), dir, ": no episode records of init states ", options.inits.ToString(),
-             " to report");
-  }
-  const std::string dest = options.out_dir.empty() ? dir : options.out_dir;
-  fs::create_directories(dest);
-  out.episodes = static_cast<long long>(all.size());
   std::optional<SweepConfig> config;
   const std::string cfg = dir + "/config.resolved.yaml";
   if (fs::exists(cfg)) {
     config = LoadSweepConfig(cfg);
   } else {
+    FS_CHECK(!options.balanced, cfg, ": missing; a balanced report needs the run's config");
     out.warnings.push_back(dir + " has no config.resolved.yaml: every record goes into Table 1");
   }
+  std::vector<SweepPoint> points;
+  std::set<std::string> recorded;
   if (config) {
-    // A sweep still running (or filled coarse to fine with --inits) reports what it has; say so.
-    std::set<std::string> recorded;
+    points = ExpandSweep(*config);
     for (const auto& r : all) recorded.insert(EpisodeKey(r));
-    for (const auto& p : ExpandSweep(*config)) {
-      if (!options.inits.Contains(p.spec.init_index)) continue;
-      ++out.expected;
-      out.covered += recorded.count(PointKey(p)) > 0 ? 1 : 0;
-    }
-    if (out.covered < out.expected) {
-      out.warnings.push_back(StrCat("partial run: ", out.covered, " of the config's ", out.expected,
-                                    " episodes are recorded"));
-    }
+  }
+  if (options.balanced) out.prefix = CompletePrefixes(points, recorded);
+  const auto wanted = [&](const std::string& suite, int init) {
+    if (!options.balanced) return options.inits.Contains(init);
+    const auto it = out.prefix.find(suite);
+    return it != out.prefix.end() && init < it->second;
+  };
+  if (options.balanced || !options.inits.IsAll()) {
+    all.erase(
+        std::remove_if(all.begin(), all.end(),
+                       [&](const EpisodeRecord& r) { return !wanted(r.suite, r.init_index); }),
+        all.end());
+    FS_CHECK(
+        !all.empty(), dir, ": no episode records of init states ",
+        options.balanced ? std::string("complete from 0 in any suite") : options.inits.ToString(),
+        " to report");
+  }
+  const std::string dest = options.out_dir.empty() ? dir : options.out_dir;
+  fs::create_directories(dest);
+  out.episodes = static_cast<long long>(all.size());
+  // A sweep still running (or filled coarse to fine with --inits) reports what it has; say so.
+  for (const auto& p : points) {
+    if (!wanted(SuiteOfTask(p.spec.task_id), p.spec.init_index)) continue;
+    ++out.expected;
+    out.covered += recorded.count(PointKey(p)) > 0 ? 1 : 0;
+  }
+  if (out.covered < out.expected) {
+    out.warnings.push_back(StrCat("partial run: ", out.covered, " of the config's ", out.expected,
+                                  " episodes are recorded"));
   }
   const std::vector<EpisodeRecord> main = MainTableRecords(all, config);
   TableOptions topt;
@@ -239,6 +274,17 @@ ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) 
                  config->control_hz, " Hz, main θ = ", config->theta, "). ");
   }
   if (!options.inits.IsAll()) md += StrCat("Init states ", options.inits.ToString(), " only. ");
+  if (options.balanced) {
+    std::string per_suite;
+    for (const auto& [suite, k] : out.prefix) {
+      per_suite +=
+          StrCat(per_suite.empty() ? "" : ", ", suite, " ", k > 0 ? StrCat("0:", k) : "none");
+    }
+    md += StrCat(
+        "Balanced: per suite, the init states 0:K of every task with every point "
+        "recorded (",
+        per_suite, "). ");
+  }
   md += StrCat(out.episodes, " episodes");
   if (out.covered < out.expected) {
     md += StrCat(": a partial run, ", out.covered, " of the config's ", out.expected, " (",

@@ -7,6 +7,7 @@
 #ifndef FORESIGHT_BENCH_REPORT_REPORT_H_
 #define FORESIGHT_BENCH_REPORT_REPORT_H_
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +23,11 @@ struct ReportOptions {
   // Only the records (and config points) of these init states: the complete block of a sweep
   // filled coarse to fine, whose suite averages weigh every task alike (default: all).
   InitRange inits;
+  // Instead of `inits`: per suite, init states 0..K-1 with K the longest prefix whose every
+  // config point is recorded, so a sweep filled coarse to fine, and unevenly across suites,
+  // reports each suite on a complete block (every task weighed alike) as large as it has.
+  // Needs the run's config.resolved.yaml; a suite without a complete init state 0 is left out.
+  bool balanced = false;
   // Where the report goes (created); empty = the run directory itself.
   std::string out_dir;
 };
@@ -34,6 +40,7 @@ struct ReportOutputs {
   long long episodes = 0;
   long long expected = 0;  // points of the run's config (0 without config.resolved.yaml)
   long long covered = 0;   // of those, the ones with a record
+  std::map<std::string, int> prefix;  // balanced: suite -> K (init states 0..K-1 reported)
 };
 
 // Reads RUN_DIR (episodes*.jsonl and config.resolved.yaml when present) and writes report.md,

@@ -464,5 +464,76 @@ TEST(SweepResume, InitRangesPartitionTheSweep) {
   }
 }
 
+// A balanced report takes, per suite, the init states 0..K-1 whose every point is recorded, so
+// a sweep filled unevenly across suites reports each suite on its own complete block.
+TEST(SweepResume, BalancedReportTakesEachSuitesCompletePrefix) {
+  const std::string root = testing::TempDir("balanced");
+  const SweepConfig c = LoadSweepConfig(
+      testing::WriteFile(root + "/c.yaml",
+                         "name: balanced\nmax_policy_steps: 25\npolicy: {name: scripted}\n"
+                         "suites: [libero_spatial, libero_object]\ntasks: [0]\ninit_states: 4\n"
+                         "methods: [sync, naive_async]\nlatency_steps: [2]\n"));
+  const std::string whole = root + "/whole";
+  ASSERT_TRUE(RunSweep(c, Opts(whole, 2)).complete);
+  // A run directory holding the records `keep` accepts, with the run's config.
+  const auto subset = [&](const std::string& name, auto keep) {
+    const std::string dir = root + "/" + name;
+    std::filesystem::create_directories(dir);
+    std::filesystem::copy_file(whole + "/config.resolved.yaml", dir + "/config.resolved.yaml");
+    std::ifstream in(whole + "/episodes.jsonl");
+    std::ofstream out(dir + "/episodes.jsonl");
+    for (std::string line; std::getline(in, line);) {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      if (keep(j["suite"].get<std::string>(), j["init_index"].get<int>(),
+               j["method"].get<std::string>())) {
+        out << line << "\n";
+      }
+    }
+    return dir;
+  };
+  ReportOptions o;
+  o.plots = false;
+  o.balanced = true;
+  o.out_dir = root + "/report";
+  // spatial: init 1 missing (init 2 recorded past the gap); object: init 3 half recorded
+  const std::string uneven =
+      subset("uneven", [](const std::string& suite, int init, const std::string& method) {
+        return suite == "libero_spatial" ? init != 1 : init < 3 || method == "sync";
+      });
+  const ReportOutputs r = WriteReport(uneven, o);
+  EXPECT_EQ(r.prefix, (std::map<std::string, int>{{"libero_object", 3}, {"libero_spatial", 1}}));
+  EXPECT_EQ(r.episodes, 2 * (1 + 3));  // two points (sync, naive_async at Delta 2) per init state
+  EXPECT_EQ(r.expected, r.episodes);
+  EXPECT_EQ(r.covered, r.expected);
+  for (const auto& w : r.warnings) EXPECT_EQ(w.find("partial run"), std::string::npos) << w;
+  std::ifstream md(r.markdown);
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("(libero_object 0:3, libero_spatial 0:1)"), std::string::npos) << text;
+
+  // a suite whose init state 0 is incomplete is left out, and named
+  const std::string no_spatial =
+      subset("no_spatial", [](const std::string& suite, int init, const std::string& method) {
+        return suite == "libero_object" || init > 0 || method == "sync";
+      });
+  const ReportOutputs n = WriteReport(no_spatial, o);
+  EXPECT_EQ(n.prefix.at("libero_spatial"), 0);
+  EXPECT_EQ(n.prefix.at("libero_object"), 4);
+  EXPECT_EQ(n.episodes, 2 * 4);
+  EXPECT_NE(n.table_markdown.find("libero_object"), std::string::npos);
+  EXPECT_EQ(n.table_markdown.find("libero_spatial"), std::string::npos) << n.table_markdown;
+
+  // a per-suite prefix and an init range do not combine; without the config there is no prefix
+  ReportOptions both = o;
+  both.inits = ParseInitRange("0:2");
+  EXPECT_THROW(WriteReport(uneven, both), Error);
+  std::filesystem::remove(uneven + "/config.resolved.yaml");
+  try {
+    WriteReport(uneven, o);
+    ADD_FAILURE() << "a balanced report without config.resolved.yaml";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("config.resolved.yaml"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace foresight
