@@ -98,7 +98,10 @@ SampleAlignment BatchMaker::Draw(std::int64_t step, int i) const {
     case TrainMode::kCorrectionStage2: {
       const int dmax = std::min(cfg_.delta_max, model_.correction.max_prefix_len);
       auto [e, t, d] = sampler_.DrawWithDelta(rng, dmax);
-      return AlignCorrection(e, t, d, sampler_.length(e), H);
+      SampleAlignment s = AlignCorrection(e, t, d, sampler_.length(e), H);
+      // the expert's state input is the state its chunk starts at (stage 2's module keeps q_t)
+      if (cfg_.future_state && cfg_.mode == TrainMode::kCorrectionStage1) s.state_t = t + d;
+      return s;
     }
   }
   throw Error("unreachable");

@@ -89,11 +89,13 @@ void SaveDeltaModule(const torch::nn::Module& module, const std::string& path,
 
 // Loads the model weights of `info`, first those of its base chain when it is a delta.
 void LoadModelWeights(const CheckpointInfo& info, const pi05::Pi05Config& expected,
-                      pi05::Pi05ModelImpl& model, int depth) {
+                      pi05::Pi05ModelImpl& model, int depth, bool new_state_mlp) {
   const std::string path = info.dir + "/model.safetensors";
   auto it = info.metadata.find(kBaseFnvKey);
   if (it == info.metadata.end()) {
-    weights::LoadCheckpoint(model, path, weights::Layout::kForesight);
+    weights::LoadOptions o;
+    if (new_state_mlp) o.allow_missing = {"state_mlp_in.*", "state_mlp_out.*"};
+    weights::LoadCheckpoint(model, path, weights::Layout::kForesight, o);
     return;
   }
   FS_CHECK(depth < kMaxBaseDepth, path, ": base checkpoints nested deeper than ", kMaxBaseDepth);
@@ -111,8 +113,20 @@ void LoadModelWeights(const CheckpointInfo& info, const pi05::Pi05Config& expect
            kBaseFnvKey, " ", it->second, ", but ", base_model, " has ", fnv,
            " (the base was retrained or replaced)");
   CheckpointInfo base = ReadCheckpointInfo(base_dir);
-  CheckSameConfig(base, expected, /*model_weights_only=*/true);
-  LoadModelWeights(base, expected, model, depth + 1);
+  const bool adds_state = expected.state_conditioning && !base.model_config.state_conditioning;
+  pi05::Pi05Config base_expected = expected;
+  if (adds_state) base_expected.state_conditioning = false;
+  CheckSameConfig(base, base_expected, /*model_weights_only=*/true);
+  LoadModelWeights(base, base_expected, model, depth + 1, new_state_mlp || adds_state);
+  if (adds_state) {
+    const weights::TensorMap delta = weights::TensorMap::Open(path);
+    for (const char* name : {"state_mlp_in.weight", "state_mlp_out.weight"}) {
+      FS_CHECK(delta.Contains(name), path,
+               ": the model is state-conditioned but neither this "
+               "delta nor its base ",
+               base_dir, " holds ", name);
+    }
+  }
   weights::LoadOptions o;
   o.allow_missing = {"*"};
   weights::LoadCheckpoint(model, path, weights::Layout::kForesight, o);
@@ -208,10 +222,12 @@ void CheckSameConfig(const CheckpointInfo& info, const pi05::Pi05Config& expecte
 }
 
 void LoadCheckpointWeights(const CheckpointInfo& info, const pi05::Pi05Config& expected,
-                           pi05::Pi05ModelImpl& model,
-                           correction::FutureCorrectionImpl* correction) {
+                           pi05::Pi05ModelImpl& model, correction::FutureCorrectionImpl* correction,
+                           bool new_state_mlp) {
   CheckSameConfig(info, expected);
-  LoadModelWeights(info, expected, model, 0);
+  FS_CHECK(!new_state_mlp || !expected.state_conditioning, info.dir,
+           ": new_state_mlp, but the checkpoint already has a state MLP");
+  LoadModelWeights(info, expected, model, 0, new_state_mlp);
   if (correction != nullptr && info.has_correction) {
     weights::LoadOptions o;
     // A delta table the checkpoint does not have keeps its zero init (correction.delta_tokens).

@@ -62,9 +62,13 @@ void CheckSameConfig(const CheckpointInfo& info, const pi05::Pi05Config& expecte
                      bool model_weights_only = false);
 
 // Loads the weights into `model` (and `correction` when given and present); checks the config.
+// new_state_mlp: `model` has a state MLP (state_mlp_in/out) that the checkpoint, made without
+// state conditioning (`expected` says so), lacks; it keeps its init (train config
+// correction.future_state on a base without one). A delta checkpoint may add the state MLP its
+// base lacks; it then holds it.
 void LoadCheckpointWeights(const CheckpointInfo& info, const pi05::Pi05Config& expected,
-                           pi05::Pi05ModelImpl& model,
-                           correction::FutureCorrectionImpl* correction);
+                           pi05::Pi05ModelImpl& model, correction::FutureCorrectionImpl* correction,
+                           bool new_state_mlp = false);
 
 // The checkpoint's own config, weights, norm stats and tokenizer as a ready policy (correction
 // module attached when the checkpoint has one).

@@ -170,7 +170,8 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
   if (f.Has("correction")) {
     YamlFields k = f.Child("correction");
     k.RejectUnknown({"delta_max", "train_vlm", "confidence_loss", "confidence_lambda",
-                     "cache_hidden", "residual_mean", "train_reducer", "delta_tokens"});
+                     "cache_hidden", "residual_mean", "train_reducer", "delta_tokens",
+                     "future_state"});
     c.delta_max = k.Get<int>("delta_max", c.delta_max);
     c.train_vlm = k.Get<bool>("train_vlm", c.train_vlm);
     c.train_reducer = k.Get<bool>("train_reducer", c.train_reducer);
@@ -184,6 +185,9 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
              ": applies to mode correction2 only (stage 2 trains the head)");
     c.delta_tokens = k.Get<bool>("delta_tokens", c.delta_tokens);
     FS_CHECK(!c.delta_tokens || c.mode == TrainMode::kCorrectionStage1, k.Where("delta_tokens"),
+             ": applies to mode correction1 only (stage 1 trains the expert)");
+    c.future_state = k.Get<bool>("future_state", c.future_state);
+    FS_CHECK(!c.future_state || c.mode == TrainMode::kCorrectionStage1, k.Where("future_state"),
              ": applies to mode correction1 only (stage 1 trains the expert)");
     FS_CHECK(c.delta_max >= 1, k.Where("delta_max"), " must be >= 1");
     FS_CHECK(c.confidence_loss == "paper" || c.confidence_loss == "nll", k.Where("confidence_loss"),
@@ -268,6 +272,7 @@ std::string TrainConfigToYaml(const TrainConfig& c) {
   e << YAML::Key << "cache_hidden" << YAML::Value << c.cache_hidden;
   e << YAML::Key << "residual_mean" << YAML::Value << c.residual_mean;
   e << YAML::Key << "delta_tokens" << YAML::Value << c.delta_tokens;
+  e << YAML::Key << "future_state" << YAML::Value << c.future_state;
   e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";

@@ -108,6 +108,11 @@ struct TrainConfig {
   // Stage 1: give the expert the delta table (model correction.delta_tokens, saved with the
   // export); an init_from checkpoint without one starts it at zero. Default false.
   bool delta_tokens = false;
+  // Stage 1: a state-conditioned expert (model state_conditioning) given the true state at
+  // t + delta, as VLASH's; the foresight schedulers' future_state then feed it the estimate.
+  // An init_from checkpoint without a state MLP gets one whose output layer starts at zero,
+  // so the expert starts as it was. Default false (Jetson-PI's expert takes no state).
+  bool future_state = false;
 };
 
 // Reads `path` with `overrides` ("a.b=value") applied; unknown fields and bad values throw

@@ -147,6 +147,11 @@ void Trainer::BuildModels() {
   // A delta table, once trained, is kept by every later stage.
   if (cfg_.delta_tokens || (init && init->model_config.correction.delta_tokens))
     mcfg_.correction.delta_tokens = true;
+  // So is a state MLP.
+  if (cfg_.future_state || (init && init->model_config.state_conditioning))
+    mcfg_.state_conditioning = true;
+  const bool new_state_mlp =
+      init && mcfg_.state_conditioning && !init->model_config.state_conditioning;
   tokenizer_ = text::LoadTokenizerConfig(RepoPath(cfg_.tokenizer_config));
   model_ = pi05::Pi05Model(mcfg_);
   model_->InitParameters({cfg_.seed, true});
@@ -170,7 +175,13 @@ void Trainer::BuildModels() {
     pi05::Pi05Config load_cfg = mcfg_;
     load_cfg.correction.residual_mean = init_residual;
     load_cfg.correction.delta_tokens = info.model_config.correction.delta_tokens;
-    LoadCheckpointWeights(info, load_cfg, *model_, corr_ ? corr_.get() : nullptr);
+    load_cfg.state_conditioning = info.model_config.state_conditioning;
+    LoadCheckpointWeights(info, load_cfg, *model_, corr_ ? corr_.get() : nullptr, new_state_mlp);
+    if (new_state_mlp) {  // the new state input adds nothing until trained
+      torch::NoGradGuard no_grad;
+      model_->state_mlp_out->weight.zero_();
+      model_->state_mlp_out->bias.zero_();
+    }
     if (corr_ && mcfg_.correction.residual_mean && !init_residual) {
       torch::NoGradGuard no_grad;
       corr_->future_head->mean_head->weight.zero_();

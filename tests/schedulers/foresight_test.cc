@@ -136,5 +136,71 @@ TEST(ForesightSched, ConfidentIsStrictlyAboveTheta) {
   EXPECT_FALSE(ForesightSchedScheduler::Confident(cfg, -0.5, 0));
 }
 
+// The world's proprio before each executed action of `tr` (the test world integrates position
+// only).
+std::vector<Proprio> WorldStates(const Trace& tr) {
+  TestWorld replay;
+  std::vector<Proprio> q;
+  for (const Action& a : tr.actions) {
+    q.push_back(replay.CurrentProprio());
+    replay.Apply(a);
+  }
+  return q;
+}
+
+// future_state: the expert also gets the state estimate at its chunk's start (the test world
+// moves exactly as the estimate with pos_scale_m 0.05), next to the future tokens.
+TEST(Foresight, FutureStateGivesTheExpertTheStateAtChunkStart) {
+  const int steps = 50;
+  const Trace off = RunEpisode("foresight", "", MakeLatencyModel(4), steps, 8);
+  for (const auto& call : off.calls) EXPECT_FALSE(call.used_state);
+  const Trace tr = RunEpisode("foresight", "{future_state: true, pos_scale_m: 0.05}",
+                              MakeLatencyModel(4), steps, 8);
+  const std::vector<Proprio> world = WorldStates(tr);
+  ASSERT_GE(tr.calls.size(), 3u);
+  for (size_t k = 0; k < tr.calls.size(); ++k) {
+    const auto& r = tr.stats.requests[k];
+    EXPECT_TRUE(tr.calls[k].used_state);
+    EXPECT_TRUE(tr.calls[k].used_future);
+    if (r.release_step >= steps) continue;
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(tr.calls[k].proprio[j], world[r.release_step][j], 1e-12);
+  }
+}
+
+TEST(ForesightSched, FutureStateFollowsTheWholeHistory) {
+  const int steps = 60;
+  const Trace tr =
+      RunEpisode("foresight_sched", "{theta: -100, future_state: true, pos_scale_m: 0.05}",
+                 MakeLatencyModel(6), steps, 5);
+  const std::vector<Proprio> world = WorldStates(tr);
+  ASSERT_GE(tr.stats.requests.size(), 4u);
+  int expert_only = 0;
+  for (size_t k = 0; k < tr.calls.size(); ++k) {
+    const auto& r = tr.stats.requests[k];
+    EXPECT_TRUE(tr.calls[k].used_state);
+    expert_only += r.kind == RequestKind::kExpertOnly;
+    if (r.release_step >= steps) continue;
+    for (int j = 0; j < 3; ++j)
+      EXPECT_NEAR(tr.calls[k].proprio[j], world[r.release_step][j], 1e-12);
+  }
+  EXPECT_GE(expert_only, 3);
+}
+
+TEST(Foresight, FutureStateNeedsAStateConditionedPolicy) {
+  ScriptedPolicyConfig cfg;
+  cfg.capabilities.state_conditioning = false;
+  for (const char* name : {"foresight", "foresight_sched"}) {
+    ScriptedPolicy policy(cfg);
+    try {
+      CreateScheduler(name, YAML::Load("{future_state: true}"), policy);
+      ADD_FAILURE() << name << " accepted future_state without a state input";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("future_state"), std::string::npos) << e.what();
+    }
+    EXPECT_NO_THROW(CreateScheduler(name, YAML::Load("{future_state: false}"), policy));
+  }
+}
+
 }  // namespace
 }  // namespace foresight::testing

@@ -139,6 +139,26 @@ TEST_F(BatchTest, CorrectionBatchHoldsCommittedActionsAndDelta) {
   }
 }
 
+// correction.future_state: stage 1's expert gets the state at t + delta (images stay at t);
+// stage 2's correction module keeps q_t.
+TEST_F(BatchTest, FutureStateShiftsOnlyStage1sState) {
+  cfg_.init_from = "x";
+  cfg_.future_state = true;
+  for (TrainMode mode : {TrainMode::kCorrectionStage1, TrainMode::kCorrectionStage2}) {
+    cfg_.mode = mode;
+    BatchMaker maker(*source_, episodes_, cfg_, model_, stats_, tok_);
+    const Batch b = maker.Make(2);
+    for (int i = 0; i < b.size; ++i) {
+      const SampleAlignment& s = b.samples[i];
+      const int want = mode == TrainMode::kCorrectionStage1 ? s.image_t + s.offset : s.image_t;
+      EXPECT_EQ(s.state_t, want);
+      const int P = model_.proprio_dim;
+      auto q = StateToModel(source_->episode(s.episode).proprio[want], stats_.at("state"), P);
+      EXPECT_FLOAT_EQ(b.state[i * P], q[0]);
+    }
+  }
+}
+
 TEST_F(BatchTest, BatchesDependOnlyOnTheStep) {
   BatchMaker maker(*source_, episodes_, cfg_, model_, stats_, tok_);
   Batch a = maker.Make(5), b = maker.Make(5), c = maker.Make(6);

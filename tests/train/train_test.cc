@@ -16,6 +16,7 @@
 #include "policy/train/eval_correction.h"
 #include "policy/train/torch_helpers.h"
 #include "policy/train/trainer.h"
+#include "policy/weights/tensor_map.h"
 #include "tests/train/fixture.h"
 #include "tests/train/train_run_fixture.h"
 
@@ -222,6 +223,43 @@ TEST_F(TrainTest, DeltaTokensContinueStage1AndSurviveStage2) {
   try {
     Config({"correction.delta_tokens=true"});
     FAIL() << "delta_tokens accepted for mode bc";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("correction1 only"), std::string::npos) << e.what();
+  }
+}
+
+// correction.future_state on a base without state conditioning: stage 1 adds a state MLP whose
+// output starts at zero (the expert starts as the base's), trains it, and exports a delta
+// checkpoint that holds it; the policy takes a state and future tokens; stage 2 keeps the MLP.
+TEST_F(TrainTest, FutureStateAddsAStateInputToTheForesightExpert) {
+  Train(Config({"steps=4"}), *source_, Opts("bc"));
+  const std::string bc_dir = (dir_ / "bc/checkpoint").string();
+  ASSERT_FALSE(ReadCheckpointInfo(bc_dir).model_config.state_conditioning);
+  RunSummary r =
+      Train(Config({"mode=correction1", "steps=6", "init_from=" + bc_dir, "export_base=" + bc_dir,
+                    "optim.lr=1e-2", "correction.future_state=true"}),
+            *source_, Opts("s1"));
+  EXPECT_TRUE(r.finished);
+  const std::string s1_dir = (dir_ / "s1/checkpoint").string();
+  const CheckpointInfo info = ReadCheckpointInfo(s1_dir);
+  EXPECT_TRUE(info.model_config.state_conditioning);
+  ASSERT_TRUE(fs::exists(s1_dir + "/base.txt"));
+  const weights::TensorMap delta = weights::TensorMap::Open(s1_dir + "/model.safetensors");
+  EXPECT_TRUE(delta.Contains("state_mlp_in.weight"));
+  EXPECT_TRUE(delta.Contains("state_mlp_out.weight"));
+  auto m = testing::LoadModelAndCorrection(s1_dir).first;
+  EXPECT_GT(m->state_mlp_out->weight.abs().max().item<double>(), 0.0);  // trained from zero
+  auto policy = LoadTrainedPolicy(s1_dir);
+  ASSERT_NE(policy, nullptr);
+  EXPECT_TRUE(policy->capabilities().state_conditioning);
+  EXPECT_TRUE(policy->capabilities().future_correction);
+
+  Train(Config({"mode=correction2", "steps=4", "init_from=" + s1_dir}), *source_, Opts("s2"));
+  auto m2 = testing::LoadModelAndCorrection((dir_ / "s2/checkpoint").string()).first;
+  EXPECT_TRUE(m2->state_mlp_out->weight.equal(m->state_mlp_out->weight));
+  try {
+    Config({"mode=correction2", "correction.future_state=true"});
+    FAIL() << "future_state accepted for stage 2";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("correction1 only"), std::string::npos) << e.what();
   }

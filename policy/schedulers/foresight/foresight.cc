@@ -5,10 +5,13 @@
 namespace foresight {
 
 ForesightScheduler::Config ForesightScheduler::ParseConfig(const YamlFields& f) {
-  f.RejectUnknown({"exec_horizon", "denoise_steps"});
+  f.RejectUnknown(
+      {"exec_horizon", "denoise_steps", "future_state", "pos_scale_m", "rot_scale_rad"});
   Config c;
   c.exec_horizon = ParseExecHorizon(f, c.exec_horizon);
   c.denoise_steps = ParseDenoiseSteps(f, c.denoise_steps);
+  c.future_state = f.Get<bool>("future_state", c.future_state);
+  c.future = ParseFutureStateScales(f);
   return c;
 }
 
@@ -19,6 +22,8 @@ std::unique_ptr<Scheduler> ForesightScheduler::Create(const Config& config, Poli
 ForesightScheduler::ForesightScheduler(const Config& config, Policy& policy)
     : ChunkScheduler(policy), config_(config) {
   FS_CHECK(caps().future_correction, "foresight: the policy has no future correction module");
+  FS_CHECK(!config_.future_state || caps().state_conditioning,
+           "foresight: future_state is on but the policy does not accept a state input");
 }
 
 void ForesightScheduler::OnReset() {
@@ -39,6 +44,11 @@ PlacedChunk ForesightScheduler::Compute(std::int64_t step, const RequestPlan& pl
   req.noise_seed = NextNoiseSeed();
   req.num_steps = config_.denoise_steps;
   req.future = future.tokens.get();
+  Proprio state;
+  if (config_.future_state) {
+    state = EstimateFutureProprio(o.proprio, committed, config_.future);
+    req.state = &state;
+  }
   PlacedChunk c;
   c.actions = policy().Denoise(*prefix, req);
   mutable_stats().vlm_calls += 1;

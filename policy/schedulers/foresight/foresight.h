@@ -12,6 +12,11 @@
 // its confidence kappa), Denoise(prefix, future tokens): a chunk that starts at t + Delta, so
 // nothing is dropped. Latency Delta covers all three. Trigger as vlash: when Delta + (H - s)
 // usable actions remain. Each step's confidence is the kappa of the chunk in use.
+//
+// future_state: true (default false) also gives the expert VLASH's state estimate at t + Delta
+// (EstimateFutureProprio of q_t and the committed band), for a correction chain trained on a
+// state-conditioned expert (train config correction.future_state); the policy must accept a
+// state input.
 #ifndef FORESIGHT_POLICY_SCHEDULERS_FORESIGHT_FORESIGHT_H_
 #define FORESIGHT_POLICY_SCHEDULERS_FORESIGHT_FORESIGHT_H_
 
@@ -19,6 +24,7 @@
 
 #include "core/yaml_fields.h"
 #include "policy/schedulers/chunk_scheduler.h"
+#include "policy/schedulers/vlash/future_state.h"
 
 namespace foresight {
 
@@ -27,6 +33,8 @@ class ForesightScheduler final : public ChunkScheduler {
   struct Config {
     int exec_horizon = 0;    // s: actions executed per chunk; 0 = H
     int denoise_steps = 10;  // flow-matching Euler steps per Denoise
+    bool future_state = false;  // also pass the estimated state at the chunk's start
+    FutureStateConfig future;   // action scaling of that estimate (as vlash's)
   };
   static Config ParseConfig(const YamlFields& fields);
   static std::unique_ptr<Scheduler> Create(const Config& config, Policy& policy);

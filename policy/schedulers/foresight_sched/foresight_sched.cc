@@ -8,7 +8,8 @@ namespace foresight {
 
 ForesightSchedScheduler::Config ForesightSchedScheduler::ParseConfig(const YamlFields& f) {
   f.RejectUnknown({"theta", "threshold_mode", "kappa_delta", "initial_confidence",
-                   "skip_only_if_faster", "max_expert_rounds", "exec_horizon", "denoise_steps"});
+                   "skip_only_if_faster", "max_expert_rounds", "exec_horizon", "denoise_steps",
+                   "future_state", "pos_scale_m", "rot_scale_rad"});
   Config c;
   c.theta = f.Get<double>("theta", c.theta);
   FS_CHECK(std::isfinite(c.theta), f.Where("theta"), ": must be finite");
@@ -28,6 +29,8 @@ ForesightSchedScheduler::Config ForesightSchedScheduler::ParseConfig(const YamlF
            c.max_expert_rounds);
   c.exec_horizon = ParseExecHorizon(f, c.exec_horizon);
   c.denoise_steps = ParseDenoiseSteps(f, c.denoise_steps);
+  c.future_state = f.Get<bool>("future_state", c.future_state);
+  c.future = ParseFutureStateScales(f);
   return c;
 }
 
@@ -38,6 +41,8 @@ std::unique_ptr<Scheduler> ForesightSchedScheduler::Create(const Config& config,
 ForesightSchedScheduler::ForesightSchedScheduler(const Config& config, Policy& policy)
     : ChunkScheduler(policy), config_(config) {
   FS_CHECK(caps().future_correction, "foresight_sched: the policy has no future correction module");
+  FS_CHECK(!config_.future_state || caps().state_conditioning,
+           "foresight_sched: future_state is on but the policy does not accept a state input");
 }
 
 bool ForesightSchedScheduler::Confident(const Config& config, double c, double kappa0) {
@@ -90,9 +95,9 @@ PlacedChunk ForesightSchedScheduler::Compute(std::int64_t step, const RequestPla
   SchedulerStats& st = mutable_stats();
   FuturePrediction future;
   PlacedChunk c;
+  ActionChunk history = committed;  // the actions between the prefix's observation and the chunk
   if (plan.kind == RequestKind::kExpertOnly) {
-    // the actions between the prefix's observation and the chunk's start
-    ActionChunk history(executed().begin() + prefix_obs_step_, executed().end());
+    history.assign(executed().begin() + prefix_obs_step_, executed().end());
     history.insert(history.end(), committed.begin(), committed.end());
     future = policy().PredictFuture(*prefix_, prefix_proprio_, history);
     ++expert_rounds_;
@@ -113,6 +118,11 @@ PlacedChunk ForesightSchedScheduler::Compute(std::int64_t step, const RequestPla
   req.noise_seed = NextNoiseSeed();
   req.num_steps = config_.denoise_steps;
   req.future = future.tokens.get();
+  Proprio state;
+  if (config_.future_state) {
+    state = EstimateFutureProprio(prefix_proprio_, history, config_.future);
+    req.state = &state;
+  }
   c.actions = policy().Denoise(*prefix_, req);
   st.expert_calls += 1;
   // the very first decision uses initial_confidence (Algorithm 1, line 5)

@@ -35,6 +35,7 @@
 
 #include "core/yaml_fields.h"
 #include "policy/schedulers/chunk_scheduler.h"
+#include "policy/schedulers/vlash/future_state.h"
 
 namespace foresight {
 
@@ -53,6 +54,10 @@ class ForesightSchedScheduler final : public ChunkScheduler {
     int max_expert_rounds = 0;        // consecutive expert-only requests allowed; 0 = unlimited
     int exec_horizon = 0;             // 0 = continuous; else as foresight
     int denoise_steps = 10;           // flow-matching Euler steps per Denoise
+    // Also pass the expert the estimated state at the chunk's start (as foresight's option):
+    // q at the prefix's observation advanced by the same actions PredictFuture gets.
+    bool future_state = false;
+    FutureStateConfig future;  // action scaling of that estimate (as vlash's)
   };
   static Config ParseConfig(const YamlFields& fields);
   static std::unique_ptr<Scheduler> Create(const Config& config, Policy& policy);

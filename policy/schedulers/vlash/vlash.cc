@@ -14,14 +14,20 @@ int FutureAlignedExecHorizon(int configured, int chunk_len, int latency_steps,
   return s;
 }
 
+FutureStateConfig ParseFutureStateScales(const YamlFields& f) {
+  FutureStateConfig c;
+  c.pos_scale_m = f.Get<double>("pos_scale_m", c.pos_scale_m);
+  c.rot_scale_rad = f.Get<double>("rot_scale_rad", c.rot_scale_rad);
+  FS_CHECK(std::isfinite(c.pos_scale_m), f.Where("pos_scale_m"), ": must be finite");
+  FS_CHECK(std::isfinite(c.rot_scale_rad), f.Where("rot_scale_rad"), ": must be finite");
+  return c;
+}
+
 VlashScheduler::Config VlashScheduler::ParseConfig(const YamlFields& f) {
   f.RejectUnknown({"exec_horizon", "pos_scale_m", "rot_scale_rad", "denoise_steps"});
   Config c;
   c.exec_horizon = ParseExecHorizon(f, c.exec_horizon);
-  c.future.pos_scale_m = f.Get<double>("pos_scale_m", c.future.pos_scale_m);
-  c.future.rot_scale_rad = f.Get<double>("rot_scale_rad", c.future.rot_scale_rad);
-  FS_CHECK(std::isfinite(c.future.pos_scale_m), f.Where("pos_scale_m"), ": must be finite");
-  FS_CHECK(std::isfinite(c.future.rot_scale_rad), f.Where("rot_scale_rad"), ": must be finite");
+  c.future = ParseFutureStateScales(f);
   c.denoise_steps = ParseDenoiseSteps(f, c.denoise_steps);
   return c;
 }

@@ -28,6 +28,9 @@ namespace foresight {
 int FutureAlignedExecHorizon(int configured, int chunk_len, int latency_steps,
                              const std::string& scheduler);
 
+// pos_scale_m and rot_scale_rad (FutureStateConfig) from a scheduler's fields; both finite.
+FutureStateConfig ParseFutureStateScales(const YamlFields& fields);
+
 class VlashScheduler final : public ChunkScheduler {
  public:
   struct Config {
