@@ -10,8 +10,8 @@ set format x '%.2f'
 set key inside top left box opaque
 set ylabel 'success rate (%)'
 set yrange [0:100]
-plot '/tmp/full/plots/theta_ablation.dat' index 0 using 2:3 with linespoints lw 2 pt 7 title '+Sched Δ=5', 45.5556 with lines dt 2 lw 2 title 'Ours w/o sched Δ=5'
+plot '/tmp/full/plots/theta_ablation.dat' index 0 using 2:3 with linespoints lw 2 pt 7 title '+Sched Δ=5', 43.5 with lines dt 2 lw 2 title 'Ours w/o sched Δ=5'
 set ylabel 'control frequency (chunks / s)'
 set autoscale y
-plot '/tmp/full/plots/theta_ablation.dat' index 0 using 2:4 with linespoints lw 2 pt 7 title '+Sched Δ=5', 1.99333 with lines dt 2 lw 2 title 'Ours w/o sched Δ=5'
+plot '/tmp/full/plots/theta_ablation.dat' index 0 using 2:4 with linespoints lw 2 pt 7 title '+Sched Δ=5', 1.99389 with lines dt 2 lw 2 title 'Ours w/o sched Δ=5'
 unset multiplot
