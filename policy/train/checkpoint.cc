@@ -122,9 +122,8 @@ void LoadModelWeights(const CheckpointInfo& info, const pi05::Pi05Config& expect
     const weights::TensorMap delta = weights::TensorMap::Open(path);
     for (const char* name : {"state_mlp_in.weight", "state_mlp_out.weight"}) {
       FS_CHECK(delta.Contains(name), path,
-               ": the model is state-conditioned but neither this "
-               "delta nor its base ",
-               base_dir, " holds ", name);
+               ": the model is state-conditioned but neither this delta nor its base ", base_dir,
+               " holds ", name);
     }
   }
   weights::LoadOptions o;

@@ -78,14 +78,20 @@ TEST(ShippedCheckpoints, VlashTakesAState) {
   ExpectSaneChunk(policy->Denoise(*prefix, req), policy->capabilities().chunk_len, "vlash");
 }
 
+// The correction module's prediction for the state three committed actions after `o`.
+FuturePrediction PredictThreeStepsAhead(Policy& policy, const PrefixState& prefix,
+                                        const Observation& o) {
+  const ActionChunk committed(3, Action{0.1, 0.0, -0.1, 0.0, 0.0, 0.0, -1.0});
+  return policy.PredictFuture(prefix, o.proprio, committed);
+}
+
 TEST(ShippedCheckpoints, ForesightDeltaLoadsOnItsBaseAndPredicts) {
   auto policy = LoadTrainedPolicy(RepoPath("checkpoints/foresight_small"));
   const PolicyCapabilities caps = policy->capabilities();
   ASSERT_TRUE(caps.future_correction);
   const Observation o = TestObservation();
   auto prefix = policy->EncodePrefix(o, kPrompt);
-  const ActionChunk committed(3, Action{0.1, 0.0, -0.1, 0.0, 0.0, 0.0, -1.0});
-  FuturePrediction f = policy->PredictFuture(*prefix, o.proprio, committed);
+  FuturePrediction f = PredictThreeStepsAhead(*policy, *prefix, o);
   ASSERT_NE(f.tokens, nullptr);
   EXPECT_TRUE(std::isfinite(f.confidence));
   DenoiseRequest req;
@@ -102,8 +108,7 @@ TEST(ShippedCheckpoints, ForesightStateTakesTokensAndAState) {
   ASSERT_TRUE(caps.state_conditioning);
   const Observation o = TestObservation();
   auto prefix = policy->EncodePrefix(o, kPrompt);
-  const ActionChunk committed(3, Action{0.1, 0.0, -0.1, 0.0, 0.0, 0.0, -1.0});
-  FuturePrediction f = policy->PredictFuture(*prefix, o.proprio, committed);
+  FuturePrediction f = PredictThreeStepsAhead(*policy, *prefix, o);
   ASSERT_NE(f.tokens, nullptr);
   DenoiseRequest req;
   req.noise_seed = 7;
