@@ -79,8 +79,12 @@ void RunTrain(const char* mode, const TrainCliOptions& o) {
               s.last_loss, s.samples_per_s,
               s.finished ? StrCat(", exported ", s.export_dir).c_str() : ", not finished");
   if (cfg.mode == train::TrainMode::kCorrectionStage1) {
-    std::printf("future-token use (loss with stale reducer(H_t) minus true, last window): %+.5f\n",
-                s.last_aux);
+    std::printf(
+        "future-token use (loss with stale reducer(H_t) minus with the %s, last window): "
+        "%+.5f\n",
+        cfg.predicted_future > 0 ? "tokens trained on (correction.predicted_future)"
+                                 : "true future tokens",
+        s.last_aux);
   }
   if (s.interrupted) {
     throw Interrupted(

@@ -150,6 +150,8 @@ void BatchMaker::Fill(const SampleAlignment& s, int slot, Rng& rng, Batch& b) co
       b.committed_mask[slot * K + i] = 1;
     }
     b.delta[slot] = static_cast<float>(s.offset);
+    auto q_t = StateToModel(ep.proprio[s.image_t], state_stats_, P);
+    std::copy(q_t.begin(), q_t.end(), b.module_state.begin() + slot * P);
   }
 }
 
@@ -195,6 +197,7 @@ Batch BatchMaker::Make(std::int64_t step) const {
     b.committed.assign(B * K * A, 0.0f);
     b.committed_mask.assign(B * K, 0);
     b.delta.assign(B, 0.0f);
+    b.module_state.assign(B * P, 0.0f);
   }
   for (int i = 0; i < B; ++i) {
     SampleAlignment s = Draw(step, i);

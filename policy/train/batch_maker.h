@@ -37,6 +37,9 @@ struct Batch {
   std::vector<float> future_images;       // B x C x 3 x S x S at t + delta (not augmented)
   std::vector<float> committed;           // B x K x A normalised a_t .. a_{t+delta-1}
   std::vector<std::uint8_t> committed_mask;  // B x K
+  // B x P normalised proprio at the image frame t: the correction module's input (stage 1's
+  // `state` moves to t + delta under future_state).
+  std::vector<float> module_state;
   std::vector<float> delta;               // B, control steps
   std::vector<SampleAlignment> samples;   // B
 };

@@ -171,7 +171,7 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
     YamlFields k = f.Child("correction");
     k.RejectUnknown({"delta_max", "train_vlm", "confidence_loss", "confidence_lambda",
                      "cache_hidden", "residual_mean", "train_reducer", "delta_tokens",
-                     "future_state"});
+                     "future_state", "predicted_future"});
     c.delta_max = k.Get<int>("delta_max", c.delta_max);
     c.train_vlm = k.Get<bool>("train_vlm", c.train_vlm);
     c.train_reducer = k.Get<bool>("train_reducer", c.train_reducer);
@@ -189,6 +189,14 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
     c.future_state = k.Get<bool>("future_state", c.future_state);
     FS_CHECK(!c.future_state || c.mode == TrainMode::kCorrectionStage1, k.Where("future_state"),
              ": applies to mode correction1 only (stage 1 trains the expert)");
+    c.predicted_future = k.Get<double>("predicted_future", c.predicted_future);
+    FS_CHECK(c.predicted_future >= 0 && c.predicted_future <= 1, k.Where("predicted_future"),
+             " must be in [0, 1], got ", c.predicted_future);
+    FS_CHECK(c.predicted_future == 0 || c.mode == TrainMode::kCorrectionStage1,
+             k.Where("predicted_future"), ": applies to mode correction1 only");
+    FS_CHECK(c.predicted_future == 0 || !c.train_reducer, k.Where("predicted_future"),
+             ": needs correction.train_reducer: false (the correction module was trained on "
+             "init_from's reducer)");
     FS_CHECK(c.delta_max >= 1, k.Where("delta_max"), " must be >= 1");
     FS_CHECK(c.confidence_loss == "paper" || c.confidence_loss == "nll", k.Where("confidence_loss"),
              ": expected paper or nll, got '", c.confidence_loss, "'");
@@ -273,6 +281,7 @@ std::string TrainConfigToYaml(const TrainConfig& c) {
   e << YAML::Key << "residual_mean" << YAML::Value << c.residual_mean;
   e << YAML::Key << "delta_tokens" << YAML::Value << c.delta_tokens;
   e << YAML::Key << "future_state" << YAML::Value << c.future_state;
+  e << YAML::Key << "predicted_future" << YAML::Value << c.predicted_future;
   e << YAML::EndMap;
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";

@@ -113,6 +113,12 @@ struct TrainConfig {
   // An init_from checkpoint without a state MLP gets one whose output layer starts at zero,
   // so the expert starts as it was. Default false (Jetson-PI's expert takes no state).
   bool future_state = false;
+  // Stage 1: the fraction of samples whose future tokens are init_from's correction-module
+  // prediction (from the tokens at t, q_t and a_t .. a_{t+delta-1}) instead of the true
+  // reducer(H_{t+delta}), so the expert learns on what the foresight schedulers will feed it and
+  // how far to trust it at each delta. The module is not trained here, so its reducer stays
+  // fixed (train_reducer: false). Default 0: the paper's stage 1, true future tokens only.
+  double predicted_future = 0.0;
 };
 
 // Reads `path` with `overrides` ("a.b=value") applied; unknown fields and bad values throw

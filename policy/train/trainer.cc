@@ -112,6 +112,12 @@ class Trainer {
   void BuildData();
   void SelectTrainable();
   std::pair<torch::Tensor, torch::Tensor> Loss(const Batch& b, std::int64_t step);
+  // VLM final-layer hidden states of the batch's image frame t (no-grad callers).
+  torch::Tensor CurrentHidden(const Batch& b);
+  // Stage 1 under correction.predicted_future: true_tokens [B, T', D] with a seeded fraction of
+  // the rows replaced by the correction module's prediction from the frame at t.
+  torch::Tensor MixPredictedFuture(const Batch& b, std::int64_t step,
+                                   const torch::Tensor& true_tokens, const torch::Tensor& delta);
   void SaveState(std::int64_t step);
   std::int64_t LoadState();
   void Export(std::int64_t step);
@@ -187,6 +193,9 @@ void Trainer::BuildModels() {
       corr_->future_head->mean_head->weight.zero_();
       corr_->future_head->mean_head->bias.zero_();
     }
+    FS_CHECK(cfg_.predicted_future == 0 || info.has_correction, cfg_.init_from,
+             ": correction.predicted_future needs a trained correction module "
+             "(correction.safetensors); this checkpoint has none");
     stats_ = info.norm_stats;  // later stages keep the first stage's normalisation
     FS_CHECK(cfg_.mode != TrainMode::kCorrectionStage2 || info.has_correction, cfg_.init_from,
              ": stage 2 needs a stage-1 checkpoint (with correction.safetensors)");
@@ -260,7 +269,7 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
   CudaBf16Autocast ac(autocast_);
   if (cfg_.mode == TrainMode::kCorrectionStage2) {
     const int64_t K = mcfg_.correction.max_prefix_len;
-    torch::Tensor proprio = ToTensor(b.state, {B, P}, device_);
+    torch::Tensor proprio = ToTensor(b.module_state, {B, P}, device_);
     torch::Tensor committed = ToTensor(b.committed, {B, K, A}, device_);
     torch::Tensor cmask = ToBoolTensor(b.committed_mask, {B, K}, device_);
     torch::Tensor delta = ToTensor(b.delta, {B}, device_);
@@ -309,7 +318,9 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
       torch::NoGradGuard ng;
       h_f = model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, true)).hidden;
     }
-    cond.future = corr_->ExpertTokens(corr_->token_reducer->forward(h_f), delta);
+    torch::Tensor tokens = corr_->token_reducer->forward(h_f);
+    if (cfg_.predicted_future > 0) tokens = MixPredictedFuture(b, step, tokens, delta);
+    cond.future = corr_->ExpertTokens(tokens, delta);
   }
   auto flow_loss = [&](const pi05::SuffixConditioning& c) {
     return cfg_.cache_prefix ? model_->FlowMatchingLoss(prefix_cache_.Rows(b.samples, device_),
@@ -321,21 +332,49 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
   torch::Tensor aux;
   if (cfg_.mode == TrainMode::kCorrectionStage1 && (step + 1) % cfg_.log_every == 0) {
     // On logged steps: the same loss (same noise and times) with reducer(H_t) of the stale frame
-    // in place of reducer(H_{t+delta}). aux = stale - true is how much the expert reads the
-    // future tokens; near 0 it ignores them and can only predict a chunk averaged over delta.
+    // in place of the future tokens (reducer(H_{t+delta}), or the predicted_future mix).
+    // aux = stale - trained-on is how much the expert reads the future tokens; near 0 it
+    // ignores them and can only predict a chunk averaged over delta.
     // Without cache_prefix this costs two more VLM forwards on logged steps only. Under
     // future_mask: jetson_pi the prefix attends to the future tokens, so the two losses cannot
     // share it; under consistent (the shipped configs) one EncodePrefix could serve both, not
     // done here as it would split the loss path by mask mode for ~2% of a logged step.
     torch::NoGradGuard ng;
-    torch::Tensor h_t = cfg_.cache_prefix
-                            ? prefix_cache_.CurrentHidden(b.samples, device_)
-                            : model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, false)).hidden;
+    torch::Tensor h_t = CurrentHidden(b);
     pi05::SuffixConditioning stale = cond;
     stale.future = corr_->ExpertTokens(corr_->token_reducer->forward(h_t), delta);
     aux = (flow_loss(stale) - loss.detach()).to(torch::kFloat32);
   }
   return {loss.to(torch::kFloat32), aux};
+}
+
+torch::Tensor Trainer::CurrentHidden(const Batch& b) {
+  return cfg_.cache_prefix ? prefix_cache_.CurrentHidden(b.samples, device_)
+                           : model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, false)).hidden;
+}
+
+torch::Tensor Trainer::MixPredictedFuture(const Batch& b, std::int64_t step,
+                                          const torch::Tensor& true_tokens,
+                                          const torch::Tensor& delta) {
+  const int64_t B = b.size, A = mcfg_.action_dim, P = mcfg_.proprio_dim;
+  const int64_t K = mcfg_.correction.max_prefix_len;
+  std::vector<std::uint8_t> pick(B);
+  Rng rng(SeedFor({cfg_.seed, static_cast<std::uint64_t>(step), 0x93EDu}));
+  for (auto& p : pick) p = rng.Uniform() < cfg_.predicted_future ? 1 : 0;
+  torch::Tensor mu;
+  {
+    // The module is init_from's and frozen: the expert learns to read its predictions, the
+    // module is not pulled toward what suits the expert.
+    torch::NoGradGuard ng;
+    torch::Tensor h_t = CurrentHidden(b);
+    mu = corr_
+             ->forward(h_t, ToTensor(b.module_state, {B, P}, device_),
+                       ToTensor(b.committed, {B, K, A}, device_),
+                       ToBoolTensor(b.committed_mask, {B, K}, device_), delta)
+             .mu.to(true_tokens.dtype());
+  }
+  torch::Tensor m = ToBoolTensor(pick, {B, 1, 1}, device_);
+  return torch::where(m, mu, true_tokens);
 }
 
 void Trainer::UpdateEma(std::int64_t step) {

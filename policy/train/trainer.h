@@ -44,8 +44,9 @@ struct RunSummary {
   double last_loss = 0;        // mean loss of the last logged window
   double first_loss = 0;       // mean loss of the first logged window of this call
   // Mean aux of the last logged window (log.csv's aux column): stage 2's L_pred; stage 1's
-  // loss with stale future tokens reducer(H_t) minus the loss with reducer(H_{t+delta}),
-  // measured on logged steps (near 0: the expert ignores the future tokens); else 0.
+  // loss with stale future tokens reducer(H_t) minus the loss with the tokens it trains on
+  // (reducer(H_{t+delta}), or under correction.predicted_future the mix with the module's
+  // prediction), measured on logged steps (near 0: the expert ignores the future tokens); else 0.
   double last_aux = 0;
   double samples_per_s = 0;
   std::string export_dir;

@@ -140,7 +140,7 @@ TEST_F(BatchTest, CorrectionBatchHoldsCommittedActionsAndDelta) {
 }
 
 // correction.future_state: stage 1's expert gets the state at t + delta (images stay at t);
-// stage 2's correction module keeps q_t.
+// stage 2's correction module keeps q_t, and so does stage 1's module_state.
 TEST_F(BatchTest, FutureStateShiftsOnlyStage1sState) {
   cfg_.init_from = "x";
   cfg_.future_state = true;
@@ -155,6 +155,10 @@ TEST_F(BatchTest, FutureStateShiftsOnlyStage1sState) {
       const int P = model_.proprio_dim;
       auto q = StateToModel(source_->episode(s.episode).proprio[want], stats_.at("state"), P);
       EXPECT_FLOAT_EQ(b.state[i * P], q[0]);
+      // the correction module's own input stays at the image frame in both stages
+      auto q_t =
+          StateToModel(source_->episode(s.episode).proprio[s.image_t], stats_.at("state"), P);
+      for (int j = 0; j < P; ++j) EXPECT_FLOAT_EQ(b.module_state[i * P + j], q_t[j]);
     }
   }
 }

@@ -265,6 +265,57 @@ TEST_F(TrainTest, FutureStateAddsAStateInputToTheForesightExpert) {
   }
 }
 
+// correction.predicted_future: stage 1 feeds the expert init_from's correction-module
+// prediction in place of the true future tokens. It changes what the expert is trained on
+// (same seed, same batches, another loss), leaves the module as it found it, and is refused
+// where the module would be untrained or its reducer moved.
+TEST_F(TrainTest, PredictedFutureTrainsTheExpertOnTheModulesPrediction) {
+  Train(Config({"steps=4"}), *source_, Opts("bc"));
+  const std::string bc_dir = (dir_ / "bc/checkpoint").string();
+  Train(Config({"mode=correction1", "steps=4", "init_from=" + bc_dir}), *source_, Opts("s1"));
+  const std::string s1_dir = (dir_ / "s1/checkpoint").string();
+  Train(Config({"mode=correction2", "steps=6", "optim.lr=1e-2", "init_from=" + s1_dir}), *source_,
+        Opts("s2"));
+  const std::string s2_dir = (dir_ / "s2/checkpoint").string();
+  auto stage1 = [&](const std::string& fraction, const std::string& name) {
+    return Train(
+        Config({"mode=correction1", "steps=3", "log_every=1", "init_from=" + s2_dir,
+                "correction.train_reducer=false", "correction.predicted_future=" + fraction}),
+        *source_, Opts(name));
+  };
+  const RunSummary truth = stage1("0", "truth"), pred = stage1("1", "pred"),
+                   pred_again = stage1("1", "pred_again");
+  EXPECT_TRUE(pred.finished);
+  EXPECT_NE(truth.first_loss, pred.first_loss);
+  EXPECT_EQ(pred.first_loss, pred_again.first_loss);  // the pick is seeded
+  EXPECT_EQ(pred.last_loss, pred_again.last_loss);
+  auto [m0, c0] = testing::LoadModelAndCorrection(s2_dir);
+  auto [m1, c1] = testing::LoadModelAndCorrection((dir_ / "pred/checkpoint").string());
+  for (const auto& kv : c0->named_parameters())
+    EXPECT_TRUE(kv.value().equal(c1->named_parameters()[kv.key()])) << kv.key();
+  EXPECT_FALSE(m0->action_out_proj->weight.equal(m1->action_out_proj->weight));
+
+  auto refused = [&](std::vector<std::string> overrides, const std::string& want) {
+    try {
+      Train(Config(overrides), *source_, Opts("refused"));
+      ADD_FAILURE() << "accepted: " << overrides.back();
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("predicted_future"), std::string::npos) << e.what();
+    }
+  };
+  refused({"mode=correction1", "init_from=" + s2_dir, "correction.predicted_future=0.5"},
+          "train_reducer: false");
+  refused({"mode=correction1", "init_from=" + bc_dir, "correction.train_reducer=false",
+           "correction.predicted_future=0.5"},
+          "needs a trained correction module");
+  refused({"mode=correction1", "init_from=" + s2_dir, "correction.train_reducer=false",
+           "correction.predicted_future=1.5"},
+          "must be in [0, 1]");
+  refused({"mode=correction2", "init_from=" + s2_dir, "correction.predicted_future=0.5"},
+          "correction1 only");
+}
+
 // A delta checkpoint (only tensors that differ from its base) loads bit for bit like the
 // self-contained export of the same run, is smaller, and refuses a missing or different base.
 TEST_F(TrainTest, DeltaCheckpointLoadsLikeFullExport) {
