@@ -21,7 +21,7 @@
 #   FS_INITS_END stop before this init state (default 20): with scripts/gpu/full_sweep_fp32.sh
 #                running the later blocks on the GPU machine's cores, the VM keeps to its own
 #   results/full/shards/  shard logs that machine returned: copied into the run directory
-#                first, then folded into episodes.jsonl.gz by the pack step below
+#                first, then folded into episodes.jsonl.gz by the pack step below and removed
 #   FS_RERUN_CHANGED=1  after a checkpoint was retrained in place: the first eval sets the
 #                records of the methods it serves aside (run dir's superseded/) and runs them
 #                again, instead of refusing the run directory
@@ -74,8 +74,11 @@ fi
 # Pack: one file, ordered as the sweep's points, missing points counted.
 "$BIN" eval merge "$RUN" || exit 1
 gzip -9 -c "$RUN/episodes.jsonl" >"$REC/episodes.jsonl.gz.tmp" &&
-  mv "$REC/episodes.jsonl.gz.tmp" "$REC/episodes.jsonl.gz"
+  mv "$REC/episodes.jsonl.gz.tmp" "$REC/episodes.jsonl.gz" || exit 1
 cp "$RUN/config.resolved.yaml" "$RUN/policy_fingerprints.yaml" "$REC/"
+# The returned shard logs are in episodes.jsonl.gz now: drop them, so the tree the GPU machine's
+# calls carry (64 MiB in all) does not hold every record twice; its next call starts new logs.
+rm -f "$REC"/shards/episodes*.jsonl.gz
 # run_info.jsonl: one line per invocation, an interrupted one included
 [ -f "$RUN/run_info.jsonl" ] && cp "$RUN/run_info.jsonl" "$REC/"
 "$BIN" report "$RUN" || exit 1

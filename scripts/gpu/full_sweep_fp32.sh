@@ -11,7 +11,7 @@
 # makes merge fail): the VM runs `FS_INITS_END=4 scripts/full_sweep.sh`, this runs FS_INITS
 # (default 4:20) as `--shard i/FS_PROCS` processes of one job each, for FS_SWEEP_S seconds
 # (default 480; SIGINT, then the batch groups in flight finish and are recorded).
-# Carried: the tree (all three checkpoints/, results/full/ with its records and shards/) and
+# Carried: the tree (all three checkpoints/, results/full/ with its records and any shards/) and
 # .gpu-debs from `FS_GPU_GL=egl scripts/gpu/fetch_debs.sh`. Returned: $OUT/full_shards.tar,
 # every shard log gzipped. Back here:
 #   mkdir -p results/full/shards && tar -xf $FILES_AT/full_shards.tar -C results/full/shards
