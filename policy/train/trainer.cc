@@ -112,12 +112,12 @@ class Trainer {
   void BuildData();
   void SelectTrainable();
   std::pair<torch::Tensor, torch::Tensor> Loss(const Batch& b, std::int64_t step);
-  // VLM final-layer hidden states of the batch's image frame t (no-grad callers).
-  torch::Tensor CurrentHidden(const Batch& b);
   // Stage 1 under correction.predicted_future: true_tokens [B, T', D] with a seeded fraction of
-  // the rows replaced by the correction module's prediction from the frame at t.
+  // the rows replaced by the correction module's prediction from c_t = reducer(H_t) of the
+  // frame at t.
   torch::Tensor MixPredictedFuture(const Batch& b, std::int64_t step,
-                                   const torch::Tensor& true_tokens, const torch::Tensor& delta);
+                                   const torch::Tensor& true_tokens, const torch::Tensor& c_t,
+                                   const torch::Tensor& delta);
   void SaveState(std::int64_t step);
   std::int64_t LoadState();
   void Export(std::int64_t step);
@@ -309,7 +309,18 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
   pi05::SuffixConditioning cond;
   if (mcfg_.state_conditioning) cond.state = ToTensor(b.state, {B, P}, device_);
   torch::Tensor delta;  // stage 1: how far ahead of the images the future tokens lie
-  if (cfg_.mode == TrainMode::kCorrectionStage1) {
+  const bool stage1 = cfg_.mode == TrainMode::kCorrectionStage1;
+  const bool logged = (step + 1) % cfg_.log_every == 0;
+  // Stage 1: reducer(H_t) of the stale frame, no grad, for the module's prediction
+  // (predicted_future) and for the stale-token loss of logged steps; computed once for both.
+  torch::Tensor c_t;
+  if (stage1 && (cfg_.predicted_future > 0 || logged)) {
+    torch::NoGradGuard ng;
+    c_t = corr_->token_reducer->forward(
+        cfg_.cache_prefix ? prefix_cache_.CurrentHidden(b.samples, device_)
+                          : model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, false)).hidden);
+  }
+  if (stage1) {
     delta = ToTensor(b.delta, {B}, device_);
     torch::Tensor h_f;
     if (cfg_.cache_prefix) {
@@ -319,7 +330,7 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
       h_f = model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, true)).hidden;
     }
     torch::Tensor tokens = corr_->token_reducer->forward(h_f);
-    if (cfg_.predicted_future > 0) tokens = MixPredictedFuture(b, step, tokens, delta);
+    if (cfg_.predicted_future > 0) tokens = MixPredictedFuture(b, step, tokens, c_t, delta);
     cond.future = corr_->ExpertTokens(tokens, delta);
   }
   auto flow_loss = [&](const pi05::SuffixConditioning& c) {
@@ -330,7 +341,7 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
   };
   torch::Tensor loss = flow_loss(cond);
   torch::Tensor aux;
-  if (cfg_.mode == TrainMode::kCorrectionStage1 && (step + 1) % cfg_.log_every == 0) {
+  if (stage1 && logged) {
     // On logged steps: the same loss (same noise and times) with reducer(H_t) of the stale frame
     // in place of the future tokens (reducer(H_{t+delta}), or the predicted_future mix).
     // aux = stale - trained-on is how much the expert reads the future tokens; near 0 it
@@ -340,22 +351,16 @@ std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64
     // share it; under consistent (the shipped configs) one EncodePrefix could serve both, not
     // done here as it would split the loss path by mask mode for ~2% of a logged step.
     torch::NoGradGuard ng;
-    torch::Tensor h_t = CurrentHidden(b);
     pi05::SuffixConditioning stale = cond;
-    stale.future = corr_->ExpertTokens(corr_->token_reducer->forward(h_t), delta);
+    stale.future = corr_->ExpertTokens(c_t, delta);
     aux = (flow_loss(stale) - loss.detach()).to(torch::kFloat32);
   }
   return {loss.to(torch::kFloat32), aux};
 }
 
-torch::Tensor Trainer::CurrentHidden(const Batch& b) {
-  return cfg_.cache_prefix ? prefix_cache_.CurrentHidden(b.samples, device_)
-                           : model_->EncodePrefix(BatchPrefix(b, mcfg_, device_, false)).hidden;
-}
-
 torch::Tensor Trainer::MixPredictedFuture(const Batch& b, std::int64_t step,
                                           const torch::Tensor& true_tokens,
-                                          const torch::Tensor& delta) {
+                                          const torch::Tensor& c_t, const torch::Tensor& delta) {
   const int64_t B = b.size, A = mcfg_.action_dim, P = mcfg_.proprio_dim;
   const int64_t K = mcfg_.correction.max_prefix_len;
   std::vector<std::uint8_t> pick(B);
@@ -366,11 +371,10 @@ torch::Tensor Trainer::MixPredictedFuture(const Batch& b, std::int64_t step,
     // The module is init_from's and frozen: the expert learns to read its predictions, the
     // module is not pulled toward what suits the expert.
     torch::NoGradGuard ng;
-    torch::Tensor h_t = CurrentHidden(b);
     mu = corr_
-             ->forward(h_t, ToTensor(b.module_state, {B, P}, device_),
-                       ToTensor(b.committed, {B, K, A}, device_),
-                       ToBoolTensor(b.committed_mask, {B, K}, device_), delta)
+             ->FromReduced(c_t, ToTensor(b.module_state, {B, P}, device_),
+                           ToTensor(b.committed, {B, K, A}, device_),
+                           ToBoolTensor(b.committed_mask, {B, K}, device_), delta)
              .mu.to(true_tokens.dtype());
   }
   torch::Tensor m = ToBoolTensor(pick, {B, 1, 1}, device_);

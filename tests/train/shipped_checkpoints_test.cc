@@ -100,10 +100,9 @@ TEST(ShippedCheckpoints, ForesightDeltaLoadsOnItsBaseAndPredicts) {
 }
 
 // The future-state experiment: a delta on base_small that adds a state MLP its base lacks; it
-// takes future tokens and a state together, and the state changes the chunk. (A helper, so
-// that another such experiment's checkpoint, committed, is one more line.)
-void ExpectTakesTokensAndAState(const std::string& dir) {
-  auto policy = LoadTrainedPolicy(RepoPath(dir));
+// takes future tokens and a state together, and the state changes the chunk.
+TEST(ShippedCheckpoints, ForesightStateTakesTokensAndAState) {
+  auto policy = LoadTrainedPolicy(RepoPath("checkpoints/foresight_state_small"));
   const PolicyCapabilities caps = policy->capabilities();
   ASSERT_TRUE(caps.future_correction);
   ASSERT_TRUE(caps.state_conditioning);
@@ -116,15 +115,11 @@ void ExpectTakesTokensAndAState(const std::string& dir) {
   req.future = f.tokens.get();
   req.state = &o.proprio;
   const ActionChunk a = policy->Denoise(*prefix, req);
-  ExpectSaneChunk(a, caps.chunk_len, dir);
+  ExpectSaneChunk(a, caps.chunk_len, "foresight_state");
   Proprio moved = o.proprio;
   moved[2] -= 0.2;
   req.state = &moved;
-  EXPECT_NE(policy->Denoise(*prefix, req), a) << dir;
-}
-
-TEST(ShippedCheckpoints, ForesightStateTakesTokensAndAState) {
-  ExpectTakesTokensAndAState("checkpoints/foresight_state_small");
+  EXPECT_NE(policy->Denoise(*prefix, req), a);
 }
 
 }  // namespace
