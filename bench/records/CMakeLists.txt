@@ -1,5 +1,5 @@
 # foresight_records: per-episode records (JSON Lines), Wilson intervals and Table-1 rendering.
-add_library(foresight_records episode_record.cc jsonl.cc wilson.cc table.cc compare.cc)
+add_library(foresight_records episode_record.cc jsonl.cc wilson.cc table.cc compare.cc gaps.cc)
 target_link_libraries(foresight_records PUBLIC foresight_core foresight_schedulers
                       nlohmann_json::nlohmann_json)
 foresight_target_defaults(foresight_records)

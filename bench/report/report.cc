@@ -8,6 +8,7 @@
 #include <set>
 #include <tuple>
 
+#include "bench/records/gaps.h"
 #include "bench/records/table.h"
 #include "bench/records/wilson.h"
 #include "bench/report/plots.h"
@@ -265,6 +266,9 @@ ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) 
   const std::string metrics = MetricsMarkdown(all, metrics_csv);
   Write(dest + "/metrics.csv", metrics_csv, out);
   const std::string wilson = RenderWilsonMarkdown(main);
+  const GapOptions gap_options;
+  const std::vector<Gap> gaps = PairedGaps(main, gap_options);
+  if (!gaps.empty()) Write(dest + "/gaps.csv", RenderGapsCsv(gaps), out);
 
   WritePlots(main, all, config, dest + "/plots", options, out);
 
@@ -295,8 +299,16 @@ ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) 
                "Cells: success rate over every task and init state of the suite, (episodes). "
                "Sync: the synchronous baseline (the robot waits for every chunk). Avg: "
                "unweighted mean over the Δ rows.\n\n",
-               out.table_markdown, "\n\n## Success rates with 95% Wilson intervals\n\n", wilson,
-               "\n## Per task (success %, mean over Δ, (episodes))\n\n", per_task,
+               out.table_markdown, "\n\n## Success rates with 95% Wilson intervals\n\n", wilson);
+  if (!gaps.empty()) {
+    md += StrCat("\n## Paired gaps: ", gap_options.method, " against the others\n\n",
+                 "Cells: ", gap_options.method,
+                 "'s success rate minus the other method's, in points, with a 95% interval, "
+                 "over the episodes both ran (paired on task and init state; sync pairs with "
+                 "every Δ). Avg pairs each init state's mean over Δ.\n\n",
+                 RenderGapsMarkdown(gaps, gap_options));
+  }
+  md += StrCat("\n## Per task (success %, mean over Δ, (episodes))\n\n", per_task,
                "\n## Latency metrics (all records, theta ablation included)\n\n",
                "reaction = mean age of the observation behind each executed action; control "
                "freq = chunks landed per second of episode time.\n\n",

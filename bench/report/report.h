@@ -1,5 +1,6 @@
 // Reports of a run directory: Table 1 (Markdown + CSV, episode counts, 95% Wilson intervals),
-// per-task tables, latency metrics, and PNG plots drawn by gnuplot from generated scripts:
+// per-task tables, paired gaps of foresight_sched against sync, VLASH and RTC (gaps.csv,
+// bench/records/gaps.h), latency metrics, and PNG plots drawn by gnuplot from generated scripts:
 //   plots/success_vs_delta.png   success rate vs Delta, one panel per suite, one line per method
 //   plots/theta_ablation.png     success rate and control frequency vs theta (+ no-sched line)
 //   plots/confidence_episode.png one foresight_sched episode's confidence over time, VLM calls
@@ -44,7 +45,8 @@ struct ReportOutputs {
 };
 
 // Reads RUN_DIR (episodes*.jsonl and config.resolved.yaml when present) and writes report.md,
-// table1.csv, per_task.csv, metrics.csv and plots/ into it. Throws Error for an empty run.
+// table1.csv, per_task.csv, gaps.csv (when foresight_sched and a reference ran), metrics.csv
+// and plots/ into it. Throws Error for an empty run.
 ReportOutputs WriteReport(const std::string& run_dir, const ReportOptions& options = {});
 
 // Records of the main product (Table 1), theta stripped from foresight_sched at the main theta

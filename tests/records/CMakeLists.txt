@@ -1,1 +1,1 @@
-foresight_add_test(records_test SOURCES records_test.cc compare_test.cc LIBS foresight_records)
+foresight_add_test(records_test SOURCES records_test.cc compare_test.cc gaps_test.cc LIBS foresight_records)

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <set>
@@ -121,6 +122,10 @@ TEST(SweepResume, ResumedEqualsUninterrupted) {
   EXPECT_NE(r.table_markdown.find("+Sched"), std::string::npos) << r.table_markdown;
   EXPECT_TRUE(std::filesystem::exists(root + "/full/table1.csv"));
   EXPECT_TRUE(std::filesystem::exists(root + "/full/per_task.csv"));
+  EXPECT_TRUE(std::filesystem::exists(root + "/full/gaps.csv"));
+  std::ifstream md(r.markdown);
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("## Paired gaps: foresight_sched"), std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(root + "/full/plots/theta_ablation.dat"));
   EXPECT_TRUE(std::filesystem::exists(root + "/full/plots/confidence_episode.gp"));
 }
