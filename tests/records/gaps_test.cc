@@ -7,20 +7,14 @@
 #include <cmath>
 #include <optional>
 
+#include "tests/records/record_fixture.h"
+
 namespace foresight {
 namespace {
 
 EpisodeRecord Ep(const std::string& suite, const std::string& method, int init, int delta,
                  bool success, std::optional<double> theta = std::nullopt) {
-  EpisodeRecord r;
-  r.suite = suite;
-  r.task = "task_a";
-  r.init_index = init;
-  r.method = method;
-  r.latency_steps = delta;
-  r.theta = theta;
-  r.success = success;
-  return r;
+  return Rec(suite, method, delta, success, init, theta);
 }
 
 // One suite: init states 0-3; sync 1110; +sched at Delta 1 1010, at Delta 2 1110; VLASH at

@@ -10,27 +10,12 @@
 #include "bench/records/table.h"
 #include "bench/records/wilson.h"
 #include "core/error.h"
+#include "tests/records/record_fixture.h"
 
 namespace foresight {
 namespace {
 
 namespace fs = std::filesystem;
-
-EpisodeRecord Rec(const std::string& suite, const std::string& method, int delta, bool success,
-                  int init = 0, std::optional<double> theta = std::nullopt) {
-  EpisodeRecord r;
-  r.suite = suite;
-  r.task = "task_a";
-  r.init_index = init;
-  r.method = method;
-  r.latency_steps = delta;
-  r.expert_latency_steps = (delta + 2) / 3;
-  r.theta = theta;
-  r.seed = 7;
-  r.success = success;
-  r.steps = 100;
-  return r;
-}
 
 std::string TempPath(const std::string& name) {
   const fs::path dir =
