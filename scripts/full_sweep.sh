@@ -85,6 +85,7 @@ rm -f "$REC"/shards/episodes*.jsonl.gz
 rm -rf "$REC/plots"
 cp -r "$RUN"/report.md "$RUN"/table1.md "$RUN"/table1.csv "$RUN"/per_task.csv \
   "$RUN"/metrics.csv "$RUN"/plots "$REC/"
+[ -f "$RUN/gaps.csv" ] && cp "$RUN/gaps.csv" "$REC/"  # when foresight_sched and a reference ran
 # The first block alone (init states 0..BLOCK-1 of every task), complete before the rest: its
 # suite averages weigh every task alike, unlike a table of unevenly filled later blocks.
 first="block_0-$((BLOCK - 1))"
