@@ -58,7 +58,7 @@ const char* kStyle =
     "set terminal pngcairo size %d,%d font 'DejaVu Sans,10'\n"
     "set output '%s'\n"
     "set grid\n"
-    "set key inside bottom left box opaque\n"
+    "set key outside right top box\n"  // outside the axes: no point hidden behind it
     "set termoption noenhanced\n"
     "set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05\n";
 
@@ -170,7 +170,7 @@ void ThetaAblationPlot(const std::vector<EpisodeRecord>& all, const SweepConfig&
   const std::string png = dir + "/theta_ablation.png";
   std::string gp = Header(1100, 420, png);
   gp += "set multiplot layout 1,2 title 'Confidence threshold θ (foresight+sched)'\n";
-  gp += "set xlabel 'θ'\nset format x '%.2f'\nset key inside top left box opaque\n";
+  gp += "set xlabel 'θ'\nset format x '%.2f'\nset key below box\n";
   for (int panel = 0; panel < 2; ++panel) {
     gp += panel == 0 ? "set ylabel 'success rate (%)'\nset yrange [0:100]\n"
                      : "set ylabel 'control frequency (chunks / s)'\nset autoscale y\n";

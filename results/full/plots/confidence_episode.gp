@@ -1,7 +1,7 @@
 set terminal pngcairo size 1000,400 font 'DejaVu Sans,10'
 set output '/tmp/full/plots/confidence_episode.png'
 set grid
-set key inside bottom left box opaque
+set key outside right top box
 set termoption noenhanced
 set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
 set title 'libero_10/00_soup_and_sauce_in_basket (init 0, Δ=9): confidence over time, VLM calls marked' noenhanced

@@ -1,13 +1,13 @@
 set terminal pngcairo size 1100,420 font 'DejaVu Sans,10'
 set output '/tmp/full/plots/theta_ablation.png'
 set grid
-set key inside bottom left box opaque
+set key outside right top box
 set termoption noenhanced
 set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
 set multiplot layout 1,2 title 'Confidence threshold θ (foresight+sched)'
 set xlabel 'θ'
 set format x '%.2f'
-set key inside top left box opaque
+set key below box
 set ylabel 'success rate (%)'
 set yrange [0:100]
 plot '/tmp/full/plots/theta_ablation.dat' index 0 using 2:3 with linespoints lw 2 pt 7 title '+Sched Δ=5', 43.5 with lines dt 2 lw 2 title 'Ours w/o sched Δ=5'

@@ -1,7 +1,7 @@
 set terminal pngcairo size 1280,760 font 'DejaVu Sans,10'
 set output '/tmp/full/balanced/plots/success_vs_delta.png'
 set grid
-set key inside bottom left box opaque
+set key outside right top box
 set termoption noenhanced
 set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
 set multiplot layout 2,2 title 'Success rate vs latency'
