@@ -113,10 +113,8 @@ CompareResult ComparePaired(const std::vector<EpisodeRecord>& base,
       out.rows.push_back(CompareRow{});
       out.rows.back().suite = suite;
       out.rows.back().method = column;
-      if (std::find(suites.begin(), suites.end(), suite) == suites.end()) suites.push_back(suite);
-      if (std::find(columns.begin(), columns.end(), column) == columns.end()) {
-        columns.push_back(column);
-      }
+      AddUnique(suites, suite);
+      AddUnique(columns, column);
     }
     return out.rows[it->second];
   };

@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <map>
 #include <set>
 #include <tuple>
 
 #include "bench/records/table.h"
 #include "core/error.h"
+#include "core/format.h"
 
 namespace foresight {
 namespace {
@@ -55,13 +55,9 @@ Gap MakeGap(const std::string& suite, const std::string& ref, int delta, const M
   return g;
 }
 
-std::string Signed(double v) {
-  char b[32];
-  std::snprintf(b, sizeof(b), "%+.1f", v);
-  return b;
-}
 std::string Cell(const Gap& g) {
-  return StrCat(Signed(g.diff), " [", Signed(g.low), ", ", Signed(g.high), "]");
+  return StrCat(FormatNumber("%+.1f", g.diff), " [", FormatNumber("%+.1f", g.low), ", ",
+                FormatNumber("%+.1f", g.high), "]");
 }
 std::string DeltaLabel(int delta) { return delta < 0 ? "Avg" : std::to_string(delta); }
 // Delta rows ascending, the Avg row (-1) last.
@@ -81,9 +77,7 @@ std::vector<Gap> PairedGaps(const std::vector<EpisodeRecord>& records, const Gap
     Outcome& o = columns[col][r.suite][{r.task, r.init_index, delta}];
     o.ok += r.success ? 1.0 : 0.0;
     ++o.n;
-    if (col == options.method && std::find(suites.begin(), suites.end(), r.suite) == suites.end()) {
-      suites.push_back(r.suite);
-    }
+    if (col == options.method) AddUnique(suites, r.suite);
   }
   std::vector<Gap> gaps;
   for (const auto& suite : suites) {
@@ -160,11 +154,9 @@ std::string RenderGapsMarkdown(const std::vector<Gap>& gaps, const GapOptions& o
   std::map<std::tuple<std::string, std::string, int>, const Gap*> at;
   std::map<std::string, std::vector<int>> rows;  // suite -> Delta rows in order
   for (const auto& g : gaps) {
-    if (std::find(suites.begin(), suites.end(), g.suite) == suites.end()) suites.push_back(g.suite);
-    auto& r = refs[g.suite];
-    if (std::find(r.begin(), r.end(), g.reference) == r.end()) r.push_back(g.reference);
-    auto& d = rows[g.suite];
-    if (std::find(d.begin(), d.end(), g.delta) == d.end()) d.push_back(g.delta);
+    AddUnique(suites, g.suite);
+    AddUnique(refs[g.suite], g.reference);
+    AddUnique(rows[g.suite], g.delta);
     at[{g.suite, g.reference, g.delta}] = &g;
   }
   std::string md;
@@ -191,9 +183,8 @@ std::string RenderGapsMarkdown(const std::vector<Gap>& gaps, const GapOptions& o
         if (first == nullptr) first = it->second;
         cells += " " + Cell(*it->second) + " |";
       }
-      char rate[32];
-      std::snprintf(rate, sizeof(rate), "%.1f", first ? first->method_rate : 0.0);
-      md += StrCat("| ", DeltaLabel(delta), " | ", rate, " |", cells, "\n");
+      md += StrCat("| ", DeltaLabel(delta), " | ",
+                   FormatNumber("%.1f", first ? first->method_rate : 0.0), " |", cells, "\n");
     }
     // Where the target stands: within the margin of sync at each Delta, ahead on the average.
     std::string verdict;
@@ -210,11 +201,9 @@ std::string RenderGapsMarkdown(const std::vector<Gap>& gaps, const GapOptions& o
             met += StrCat(met.empty() ? "" : ", ", delta);
           }
         }
-        char margin[32];
-        std::snprintf(margin, sizeof(margin), "%g", options.margin_points);
-        verdict +=
-            StrCat(verdict.empty() ? "" : "; ", "within ", margin, " points of ", ref, " at ", k,
-                   " of ", n, " Δ", met.empty() ? std::string() : " (" + met + ")");
+        verdict += StrCat(verdict.empty() ? "" : "; ", "within ",
+                          FormatNumber("%g", options.margin_points), " points of ", ref, " at ", k,
+                          " of ", n, " Δ", met.empty() ? std::string() : " (" + met + ")");
       } else {
         const auto it = at.find({suite, ref, -1});
         if (it == at.end()) continue;
@@ -232,10 +221,10 @@ std::string RenderGapsMarkdown(const std::vector<Gap>& gaps, const GapOptions& o
 std::string RenderGapsCsv(const std::vector<Gap>& gaps) {
   std::string csv = "suite,reference,latency_steps,pairs,method_rate,diff_points,low,high\n";
   for (const auto& g : gaps) {
-    char b[160];
-    std::snprintf(b, sizeof(b), ",%lld,%.4f,%.4f,%.4f,%.4f\n", g.pairs, g.method_rate, g.diff,
-                  g.low, g.high);
-    csv += StrCat(g.suite, ",", g.reference, ",", g.delta < 0 ? "avg" : std::to_string(g.delta), b);
+    csv +=
+        StrCat(g.suite, ",", g.reference, ",", g.delta < 0 ? "avg" : std::to_string(g.delta), ",",
+               g.pairs, ",", FormatNumber("%.4f", g.method_rate), ",", FormatNumber("%.4f", g.diff),
+               ",", FormatNumber("%.4f", g.low), ",", FormatNumber("%.4f", g.high), "\n");
   }
   return csv;
 }

@@ -41,10 +41,6 @@ struct TableModel {
   }
 };
 
-void AddUnique(std::vector<std::string>& v, const std::string& x) {
-  if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
-}
-
 TableModel Build(const std::vector<EpisodeRecord>& records, const TableOptions& opt) {
   TableModel m;
   std::set<int> deltas;

@@ -3,6 +3,7 @@
 #ifndef FORESIGHT_BENCH_RECORDS_TABLE_H_
 #define FORESIGHT_BENCH_RECORDS_TABLE_H_
 
+#include <algorithm>
 #include <map>
 #include <string>
 #include <vector>
@@ -30,6 +31,12 @@ struct TableCell {
   long long successes = 0;
   double rate() const { return episodes == 0 ? 0.0 : static_cast<double>(successes) / episodes; }
 };
+
+// Appends x to v unless v holds it: a list in first-seen order (suites, columns, Delta rows).
+template <typename T>
+void AddUnique(std::vector<T>& v, const T& x) {
+  if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+}
 
 // Method column name of a record: the method, plus "@theta=<value>" when it has a theta, so
 // a theta ablation gets one column per threshold.

@@ -74,15 +74,13 @@ void SuccessVsDelta(const std::vector<EpisodeRecord>& recs, const std::string& d
   std::map<std::string, std::map<std::string, std::map<int, Agg>>> cells;
   std::map<std::string, Agg> sync;
   for (const auto& r : recs) {
-    if (std::find(suites.begin(), suites.end(), r.suite) == suites.end()) {
-      suites.push_back(r.suite);
-    }
+    AddUnique(suites, r.suite);
     if (r.method == "sync") {
       sync[r.suite].Add(r);
       continue;
     }
     const std::string m = MethodColumn(r);
-    if (std::find(methods.begin(), methods.end(), m) == methods.end()) methods.push_back(m);
+    AddUnique(methods, m);
     cells[r.suite][m][r.latency_steps].Add(r);
   }
   if (suites.empty()) return;

@@ -184,7 +184,7 @@ std::string RenderWilsonMarkdown(const std::vector<EpisodeRecord>& recs) {
   std::map<std::tuple<std::string, std::string, int>, Agg> cells;
   std::vector<std::string> suites;
   for (const auto& r : recs) {
-    if (std::find(suites.begin(), suites.end(), r.suite) == suites.end()) suites.push_back(r.suite);
+    AddUnique(suites, r.suite);
     cells[{r.suite, MethodColumn(r), r.method == "sync" ? -1 : r.latency_steps}].Add(r);
   }
   std::string md =
