@@ -37,6 +37,7 @@ struct TrainCliOptions {
   int stage = 1;
   bool no_progress = false;
   bool export_on_stop = false;
+  bool fit_schedule = false;
   // eval-correction
   std::string checkpoint;
   std::string report = "results/train/correction_eval.md";
@@ -49,6 +50,8 @@ std::string CommandLine(const char* mode, const TrainCliOptions& o) {
   std::string s = StrCat("foresight train ", mode, " --config ", o.config);
   if (std::string(mode) == "correction") s += StrCat(" --stage ", o.stage);
   for (const auto& k : o.sets) s += " --set " + k;
+  // The fitted step count depends on the budget.
+  if (o.fit_schedule) s += StrCat(" --max-minutes ", o.max_minutes, " --fit-schedule");
   return s;
 }
 
@@ -59,6 +62,8 @@ void RunTrain(const char* mode, const TrainCliOptions& o) {
     FS_CHECK(o.stage == 1 || o.stage == 2, "--stage must be 1 or 2, got ", o.stage);
     m = o.stage == 1 ? "correction1" : "correction2";
   }
+  FS_CHECK(!o.fit_schedule || o.max_minutes > 0, "--fit-schedule needs --max-minutes, got ",
+           o.max_minutes);
   sets.insert(sets.begin(), "mode=" + m);
   train::TrainConfig cfg = train::LoadTrainConfig(RepoPath(o.config), sets);
   train::RunOptions ro;
@@ -70,13 +75,14 @@ void RunTrain(const char* mode, const TrainCliOptions& o) {
   ro.command_line = CommandLine(mode, o);
   ro.progress = !o.no_progress;
   ro.export_on_stop = o.export_on_stop;
+  ro.fit_schedule = o.fit_schedule;
   InstallInterruptHandler();
   ro.interrupt = &InterruptRequested();
   train::RunSummary s = train::Train(cfg, ro);
   std::printf("run %s (%s): steps %lld -> %lld of %lld, loss %.5f -> %.5f, %.1f samples/s%s\n",
               cfg.run.c_str(), train::TrainModeName(cfg.mode), static_cast<long long>(s.start_step),
-              static_cast<long long>(s.end_step), static_cast<long long>(cfg.steps), s.first_loss,
-              s.last_loss, s.samples_per_s,
+              static_cast<long long>(s.end_step), static_cast<long long>(s.planned_steps),
+              s.first_loss, s.last_loss, s.samples_per_s,
               s.finished ? StrCat(", exported ", s.export_dir).c_str() : ", not finished");
   if (cfg.mode == train::TrainMode::kCorrectionStage1) {
     std::printf(
@@ -105,6 +111,9 @@ void AddTrainOptions(CLI::App* c, TrainCliOptions& o) {
   c->add_flag("--no-progress", o.no_progress, "no progress bar");
   c->add_flag("--export-on-stop", o.export_on_stop,
               "when --max-minutes stops the run, export its current weights as well");
+  c->add_flag("--fit-schedule", o.fit_schedule,
+              "with --max-minutes: time the warm-up's steps and shorten `steps` so the cosine "
+              "schedule ends inside the minutes (fixed once, kept on --resume)");
 }
 
 void AddTrainCommand(CLI::App& root) {

@@ -30,6 +30,14 @@ namespace foresight::train {
 
 namespace fs = std::filesystem;
 
+double LearningRate(const OptimConfig& o, std::int64_t step, std::int64_t total) {
+  if (step < o.warmup_steps) return o.lr * static_cast<double>(step + 1) / o.warmup_steps;
+  const double span = std::max<std::int64_t>(1, total - o.warmup_steps);
+  const double p = std::min(1.0, static_cast<double>(step - o.warmup_steps) / span);
+  const double lo = o.lr * o.min_lr_ratio;
+  return lo + (o.lr - lo) * 0.5 * (1.0 + std::cos(M_PI * p));
+}
+
 std::unique_ptr<DemoSource> LoadTrainingDemos(const TrainConfig& cfg) {
   auto files = FindDemoFiles(cfg.data.paths);
   FS_CHECK(!files.empty(), cfg.source, ": no *_demo.hdf5 files under data.paths");
@@ -77,14 +85,6 @@ bool IsCorrection(TrainMode m) {
 
 bool StartsWith(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
 
-double LearningRate(const OptimConfig& o, std::int64_t step, std::int64_t total) {
-  if (step < o.warmup_steps) return o.lr * static_cast<double>(step + 1) / o.warmup_steps;
-  const double span = std::max<std::int64_t>(1, total - o.warmup_steps);
-  const double p = std::min(1.0, static_cast<double>(step - o.warmup_steps) / span);
-  const double lo = o.lr * o.min_lr_ratio;
-  return lo + (o.lr - lo) * 0.5 * (1.0 + std::cos(M_PI * p));
-}
-
 weights::DType ExportDType(const std::string& s) {
   if (s == "f16") return weights::DType::kF16;
   if (s == "bf16") return weights::DType::kBF16;
@@ -122,6 +122,9 @@ class Trainer {
   std::int64_t LoadState();
   void Export(std::int64_t step);
   void UpdateEma(std::int64_t step);
+  // fit_schedule: the step count that fits the budget, from `per_step_s` at `step` after
+  // `elapsed_s` of the budget.
+  void FitSchedule(std::int64_t step, double per_step_s, double elapsed_s);
 
   TrainConfig cfg_;
   const DemoSource& source_;
@@ -142,6 +145,7 @@ class Trainer {
   std::vector<torch::Tensor> params_;
   std::vector<torch::Tensor> ema_;
   std::unique_ptr<torch::optim::AdamW> opt_;
+  std::int64_t fitted_steps_ = 0;  // > 0 once fit_schedule has fixed cfg_.steps
 };
 
 void Trainer::BuildModels() {
@@ -389,6 +393,20 @@ void Trainer::UpdateEma(std::int64_t step) {
   for (size_t i = 0; i < params_.size(); ++i) ema_[i].mul_(d).add_(params_[i].detach(), 1.0 - d);
 }
 
+void Trainer::FitSchedule(std::int64_t step, double per_step_s, double elapsed_s) {
+  // Kept back for the final state save and export (20 s, or a tenth of a short budget), and
+  // 5% for the periodic state saves and logging the timed window did not see.
+  const double budget_s = opts_.max_minutes * 60.0;
+  const double export_s = std::min(20.0, 0.1 * budget_s), kSlack = 0.95;
+  const double left_s = budget_s - elapsed_s - export_s;
+  const auto fit = step + static_cast<std::int64_t>(std::max(0.0, left_s) * kSlack / per_step_s);
+  fitted_steps_ = std::clamp<std::int64_t>(fit, step + 1, cfg_.steps);
+  std::fprintf(stderr, "schedule fitted to %lld of %lld steps (%.1f ms a step, %.0f s left)\n",
+               static_cast<long long>(fitted_steps_), static_cast<long long>(cfg_.steps),
+               per_step_s * 1e3, left_s);
+  cfg_.steps = fitted_steps_;
+}
+
 void Trainer::SaveState(std::int64_t step) {
   fs::create_directories(state_dir_);
   torch::serialize::OutputArchive ar;
@@ -405,6 +423,7 @@ void Trainer::SaveState(std::int64_t step) {
   ar.write("optimizer", o);
   for (size_t i = 0; i < ema_.size(); ++i) ar.write("ema." + std::to_string(i), ema_[i]);
   ar.write("step", torch::tensor(static_cast<int64_t>(step)));
+  if (fitted_steps_ > 0) ar.write("fitted_steps", torch::tensor(fitted_steps_));
   const std::string path = state_dir_ + "/state.pt";
   ar.save_to(path + ".tmp");
   fs::rename(path + ".tmp", path);
@@ -438,9 +457,17 @@ std::int64_t Trainer::LoadState() {
     FS_CHECK(e.sizes() == ema_[i].sizes(), path, ": EMA tensor ", i, " has the wrong shape");
     ema_[i].copy_(e);
   }
-  torch::Tensor st;
+  torch::Tensor st, fitted;
   ar.read("step", st);
   const std::int64_t step = st.item<int64_t>();
+  if (ar.try_read("fitted_steps", fitted)) {
+    fitted_steps_ = fitted.item<int64_t>();
+    FS_CHECK(fitted_steps_ > 0 && fitted_steps_ <= cfg_.steps, path, ": fitted step count ",
+             fitted_steps_, " outside 1..", cfg_.steps, " (the config's steps)");
+    cfg_.steps = fitted_steps_;
+    std::fprintf(stderr, "schedule fitted earlier to %lld steps (kept on resume)\n",
+                 static_cast<long long>(fitted_steps_));
+  }
   FS_CHECK(step >= 0 && step <= cfg_.steps, path, ": saved step ", step, " outside 0..",
            cfg_.steps);
   return step;
@@ -511,6 +538,7 @@ RunSummary Trainer::Run() {
   }
   if (start >= cfg_.steps) {
     sum.end_step = start;
+    sum.planned_steps = cfg_.steps;
     sum.finished = fs::exists(export_dir_ + "/model.safetensors");
     if (!sum.finished) Export(start);
     sum.finished = true;
@@ -545,8 +573,33 @@ RunSummary Trainer::Run() {
   int win_n = 0, win_aux_n = 0;  // aux: every step in stage 2, logged steps only in stage 1
   bool first_window = true;
   auto win_t0 = std::chrono::steady_clock::now();
+  // fit_schedule times steps [fit_from, fit_at), inside the warm-up, whose learning rate does
+  // not depend on the step count.
+  const std::int64_t fit_at = std::min<std::int64_t>(cfg_.optim.warmup_steps, 300);
+  const std::int64_t fit_from = fit_at / 3;
+  const bool fit = opts_.fit_schedule && fitted_steps_ == 0 && start == 0;
+  if (opts_.fit_schedule && fitted_steps_ == 0 && start > 0)
+    std::fprintf(stderr, "--fit-schedule: this run was started without it; keeping %lld steps\n",
+                 static_cast<long long>(cfg_.steps));
+  if (fit) {
+    FS_CHECK(opts_.max_minutes > 0, cfg_.source, ": fitting the schedule needs --max-minutes");
+    FS_CHECK(fit_at >= 30, cfg_.source,
+             ": fitting the schedule times the warm-up, so optim.warmup_steps must be at "
+             "least 30, got ",
+             cfg_.optim.warmup_steps);
+  }
+  double fit_t0 = 0;
   std::int64_t step = start;
   for (; step < cfg_.steps; ++step) {
+    if (fit && step == fit_from) fit_t0 = elapsed_s();
+    if (fit && step == fit_at) {
+      const double now = elapsed_s();
+      FitSchedule(step, (now - fit_t0) / static_cast<double>(fit_at - fit_from), now);
+      if (bar)
+        bar = std::make_unique<Progress>(StrCat("train ", TrainModeName(cfg_.mode)), cfg_.steps,
+                                         step);
+      if (step >= cfg_.steps) break;
+    }
     if (opts_.stop_at_step > 0 && step >= opts_.stop_at_step) break;
     if (opts_.max_minutes > 0 && elapsed_s() > opts_.max_minutes * 60.0) break;
     if (opts_.interrupt != nullptr && opts_.interrupt->load()) {
@@ -604,6 +657,7 @@ RunSummary Trainer::Run() {
   }
   if (bar) bar->Finish();
   sum.end_step = step;
+  sum.planned_steps = cfg_.steps;
   SaveState(step);
   if (step == cfg_.steps) {
     Export(step);

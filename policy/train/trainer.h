@@ -31,6 +31,12 @@ struct RunOptions {
   // On a time/step stop, also export the current (EMA) weights, so a time-boxed run always
   // leaves a usable checkpoint; its metadata records the steps done and planned.
   bool export_on_stop = false;
+  // With max_minutes, on a run from step 0: time the warm-up's steps and cut the config's
+  // `steps` to what fits the minutes left, so the cosine schedule ends inside the budget
+  // instead of being stopped at a high learning rate (short GPU sessions whose speed is not
+  // known in advance). The fitted count is fixed once, before the schedule depends on it
+  // (inside the warm-up), saved in the state and kept on resume; never more than `steps`.
+  bool fit_schedule = false;
   // When it becomes true (core/interrupt.h's flag, for the CLI): stop before the next step as a
   // max_minutes stop does (state saved, export_on_stop honoured). Null = never.
   const std::atomic<bool>* interrupt = nullptr;
@@ -49,8 +55,13 @@ struct RunSummary {
   // prediction), measured on logged steps (near 0: the expert ignores the future tokens); else 0.
   double last_aux = 0;
   double samples_per_s = 0;
+  std::int64_t planned_steps = 0;  // the config's steps, or the fitted count (fit_schedule)
   std::string export_dir;
 };
+
+// The learning rate of `step` (0-based) in a run of `total` steps: linear warm-up to o.lr, then
+// a cosine decay to o.lr * o.min_lr_ratio at the last step.
+double LearningRate(const OptimConfig& o, std::int64_t step, std::int64_t total);
 
 // Reads the demonstrations named by cfg.data and trains.
 RunSummary Train(const TrainConfig& cfg, const RunOptions& opts);

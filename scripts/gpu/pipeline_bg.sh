@@ -65,11 +65,20 @@ train() {  # train RUN MINUTES CLI-WORDS...
 # them (its normalisation statistics are kept, trainer.cc); FS_VLASH_INIT does the same for
 # VLASH. FS_BC_STEPS sets both runs' step count, so that the cosine schedule decays within
 # FS_BC_MIN instead of being cut at a high learning rate (~16 steps/s each on an H100).
+# FS_BC_FIT=1 passes --fit-schedule: the run times its warm-up and cuts FS_BC_STEPS (then a
+# ceiling) to what ends inside FS_BC_MIN, for a machine whose speed is not known in advance.
+# FS_BC_BATCH sets both runs' batch size; FS_NO_VLASH=1 trains BC alone, with all 14 workers.
+bc_args=(${FS_BC_STEPS:+--set "steps=$FS_BC_STEPS"} ${FS_BC_BATCH:+--set "batch_size=$FS_BC_BATCH"})
+[ "${FS_BC_FIT:-0}" = 1 ] && bc_args+=(--fit-schedule)
+workers=7
+[ "${FS_NO_VLASH:-0}" = 1 ] && workers=14
 if [ -z "${FS_BASE:-}" ]; then
-  train bc_small "${FS_BC_MIN:-7}" bc --config configs/train/bc_small.yaml --set workers=7 \
-    ${FS_BC_INIT:+--set "init_from=$FS_BC_INIT"} ${FS_BC_STEPS:+--set "steps=$FS_BC_STEPS"} &
-  train vlash_small "${FS_BC_MIN:-7}" vlash --config configs/train/vlash_small.yaml --set workers=7 \
-    ${FS_VLASH_INIT:+--set "init_from=$FS_VLASH_INIT"} ${FS_BC_STEPS:+--set "steps=$FS_BC_STEPS"} &
+  train bc_small "${FS_BC_MIN:-7}" bc --config configs/train/bc_small.yaml --set workers=$workers \
+    ${FS_BC_INIT:+--set "init_from=$FS_BC_INIT"} "${bc_args[@]}" &
+  if [ "${FS_NO_VLASH:-0}" != 1 ]; then
+    train vlash_small "${FS_BC_MIN:-7}" vlash --config configs/train/vlash_small.yaml \
+      --set workers=$workers ${FS_VLASH_INIT:+--set "init_from=$FS_VLASH_INIT"} "${bc_args[@]}" &
+  fi
   wait
 fi
 BASE="${FS_BASE:-$RUNS/bc_small/checkpoint}"

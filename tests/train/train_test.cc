@@ -70,6 +70,43 @@ TEST_F(TrainTest, ResumeEqualsUninterruptedBitwise) {
   EXPECT_EQ(info.metadata.at("foresight.data_hash"), source_->Fingerprint());
 }
 
+TEST_F(TrainTest, FitScheduleShortensTheStepsToTheBudgetAndKeepsThemOnResume) {
+  // Far more steps than fit in 3 s: the fit (timed over warm-up steps 10-29) cuts them.
+  TrainConfig cfg = Config({"steps=1000000", "optim.warmup_steps=30", "checkpoint_every=1000"});
+  RunOptions no_budget = Opts("fit_no_budget");
+  no_budget.fit_schedule = true;
+  EXPECT_THROW(Train(cfg, *source_, no_budget), Error);
+
+  RunOptions first = Opts("fit");
+  first.fit_schedule = true;
+  first.max_minutes = 0.05;
+  first.stop_at_step = 35;  // just after the fit
+  RunSummary a = Train(cfg, *source_, first);
+  EXPECT_FALSE(a.finished);
+  EXPECT_EQ(a.end_step, 35);
+  EXPECT_GT(a.planned_steps, 30);
+  EXPECT_LT(a.planned_steps, 1000000);
+  // A resume keeps the fitted count even without a budget, and ends the schedule there.
+  RunOptions second = Opts("fit");
+  second.resume = true;
+  second.fit_schedule = true;
+  second.stop_at_step = 36;
+  RunSummary b = Train(cfg, *source_, second);
+  EXPECT_EQ(b.start_step, 35);
+  EXPECT_EQ(b.planned_steps, a.planned_steps);
+  // The learning rate of a logged step follows the fitted schedule.
+  std::ifstream log(dir_ / "fit/log.csv");
+  std::string line, last;
+  while (std::getline(log, line)) last = line;
+  std::stringstream row(last);
+  std::string step_s, loss_s, lr_s;
+  std::getline(row, step_s, ',');
+  std::getline(row, loss_s, ',');
+  std::getline(row, lr_s, ',');
+  EXPECT_NEAR(std::stod(lr_s), LearningRate(cfg.optim, std::stoll(step_s) - 1, a.planned_steps),
+              1e-9);
+}
+
 TEST_F(TrainTest, LoaderRejectsACheckpointOfAnotherConfig) {
   TrainConfig cfg = Config({"steps=2"});
   Train(cfg, *source_, Opts("bc"));
