@@ -9,6 +9,7 @@ add_custom_target(foresight_git_revision
 
 add_library(foresight_core
   crash_report.cc
+  file_lock.cc
   hdf5_lock.cc
   image_io.cc
   interrupt.cc

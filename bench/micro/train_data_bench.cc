@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "bench/micro/synthetic_demos.h"
 #include "core/paths.h"
-#include "core/rng.h"
 #include "policy/pi05/config.h"
 #include "policy/text/tokenizer_config.h"
 #include "policy/train/batch_maker.h"
@@ -20,43 +20,13 @@
 namespace foresight::train {
 namespace {
 
-ImageU8 RandomImage(int size, Rng& rng) {
-  ImageU8 im;
-  im.width = im.height = size;
-  im.pixels.resize(static_cast<size_t>(size) * size * 3);
-  for (auto& p : im.pixels) p = static_cast<std::uint8_t>(rng.Below(256));
-  return im;
-}
-
-std::vector<DemoEpisode> SyntheticEpisodes(int episodes, int length, int size) {
-  std::vector<DemoEpisode> out;
-  Rng rng(7);
-  for (int e = 0; e < episodes; ++e) {
-    DemoEpisode ep;
-    ep.task = "task" + std::to_string(e % 4);
-    ep.instruction = "put the bowl on the plate " + std::to_string(e % 4);
-    for (int t = 0; t < length; ++t) {
-      Action a{};
-      Proprio q{};
-      for (auto& v : a) v = rng.Uniform(-1, 1);
-      for (auto& v : q) v = rng.Uniform(-1, 1);
-      ep.actions.push_back(a);
-      ep.proprio.push_back(q);
-      ep.agentview.push_back(RandomImage(size, rng));
-      ep.wrist.push_back(RandomImage(size, rng));
-    }
-    out.push_back(std::move(ep));
-  }
-  return out;
-}
-
 void BM_MakeBatch(benchmark::State& state) {
   const int batch = static_cast<int>(state.range(0));
   TrainConfig cfg = LoadTrainConfig(RepoPath("configs/train/bc_small.yaml"),
                                     {"batch_size=" + std::to_string(batch)});
   const pi05::Pi05Config model = pi05::LoadPi05Config(RepoPath(cfg.model_config));
   const text::TokenizerConfig tok = text::LoadTokenizerConfig(RepoPath(cfg.tokenizer_config));
-  static const InMemoryDemoSource* source = new InMemoryDemoSource(SyntheticEpisodes(8, 150, 128));
+  static const InMemoryDemoSource* source = new InMemoryDemoSource(SyntheticDemos(8, 150, 128));
   std::vector<int> eps = TrainEpisodes(*source, 0);
   const auto stats = ComputeDemoNormStats(*source, eps);
   BatchMaker maker(*source, eps, cfg, model, stats, tok);

@@ -41,10 +41,16 @@ EpisodeLog ReadEpisodeLog(const std::string& path) {
   return log;
 }
 
-EpisodeLogWriter::EpisodeLogWriter(const std::string& path) : path_(path) {
+std::string EpisodeLogWriter::Prepare(const std::string& path) {
+  const std::filesystem::path p(path);
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+  return path;
+}
+
+EpisodeLogWriter::EpisodeLogWriter(const std::string& path)
+    : path_(Prepare(path)), lock_(path_, "episode log") {
   namespace fs = std::filesystem;
   const fs::path p(path);
-  if (p.has_parent_path()) fs::create_directories(p.parent_path());
   bool needs_newline = false;
   if (fs::exists(p)) {
     const EpisodeLog log = ReadEpisodeLog(path);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bench/records/episode_record.h"
+#include "core/file_lock.h"
 
 namespace foresight {
 
@@ -31,7 +32,8 @@ EpisodeLog ReadEpisodeLog(const std::string& path);
 class EpisodeLogWriter {
  public:
   // Opens `path` for appending (creating it and its parent folder), first cutting off a
-  // truncated last line. Throws foresight::Error if it cannot.
+  // truncated last line. Holds an exclusive lock on it until destroyed (core/file_lock.h).
+  // Throws foresight::Error if it cannot, or when another process is writing the file.
   explicit EpisodeLogWriter(const std::string& path);
   ~EpisodeLogWriter();
   EpisodeLogWriter(const EpisodeLogWriter&) = delete;
@@ -41,7 +43,10 @@ class EpisodeLogWriter {
   void Append(const EpisodeRecord& rec);
 
  private:
+  static std::string Prepare(const std::string& path);  // makes the parent folder
+
   std::string path_;
+  FileLock lock_;  // before any read or truncation of the file
   std::FILE* file_ = nullptr;
 };
 

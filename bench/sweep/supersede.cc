@@ -8,6 +8,7 @@
 #include "bench/records/jsonl.h"
 #include "bench/sweep/sweep_run.h"
 #include "core/error.h"
+#include "core/file_lock.h"
 #include "core/paths.h"
 
 namespace foresight {
@@ -17,6 +18,7 @@ namespace fs = std::filesystem;
 SupersedeSummary SupersedeMethods(const std::string& dir, const std::set<std::string>& methods) {
   SupersedeSummary sum;
   for (const std::string& path : RunLogFiles(dir)) {
+    const FileLock lock(path, "episode log");  // no run appends while it is rewritten
     const EpisodeLog log = ReadEpisodeLog(path);
     std::ifstream in(path, std::ios::binary);
     FS_CHECK(in.good(), path, ": cannot read");

@@ -26,6 +26,7 @@
 #include "bench/runner/policy_pool.h"
 #include "bench/sweep/supersede.h"
 #include "core/error.h"
+#include "core/file_lock.h"
 #include "core/interrupt.h"
 #include "core/paths.h"
 #include "core/progress.h"
@@ -242,6 +243,8 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   }
   sum.log_path = ShardLogPath(sum.out_dir, options.shard);
 
+  // The writer locks this shard's log first, so what is read as done cannot change under us.
+  EpisodeLogWriter writer(sum.log_path);
   std::set<std::string> completed;
   for (const auto& r : ReadRunRecords(sum.out_dir)) completed.insert(EpisodeKey(r));
   std::vector<const std::vector<SweepPoint>*> todo;
@@ -255,7 +258,6 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   }
   sum.already_done = sum.total_points - missing;
 
-  EpisodeLogWriter writer(sum.log_path);
   std::mutex write_mu;
   std::atomic<size_t> next{0};
   std::atomic<long long> appended{0};
@@ -385,6 +387,8 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
 MergeSummary MergeRun(const std::string& dir) {
   FS_CHECK(fs::is_directory(dir), dir, ": no such run directory");
   MergeSummary m;
+  m.path = dir + "/episodes.jsonl";
+  const FileLock lock(m.path, "episode log");  // no unsharded run appends while it is replaced
   std::vector<EpisodeRecord> records = ReadRunRecords(dir);
   std::map<std::string, size_t> order;
   const std::string cfg = dir + "/config.resolved.yaml";
@@ -400,7 +404,6 @@ MergeSummary MergeRun(const std::string& dir) {
                      const size_t y = ib == order.end() ? order.size() : ib->second;
                      return x < y;
                    });
-  m.path = dir + "/episodes.jsonl";
   const std::string tmp = m.path + ".merge-tmp";
   fs::remove(tmp);
   {

@@ -27,6 +27,7 @@ endif()
 add_library(foresight_train
   checkpoint.cc
   eval_correction.cc
+  optimizer.cc
   prefix_cache.cc
   torch_helpers.cc
   trainer.cc

@@ -45,22 +45,33 @@ CudaBf16Autocast::~CudaBf16Autocast() {
   at::autocast::clear_cache();
 }
 
+namespace {
+
+// A host tensor onto `device`. A CUDA upload goes through pinned memory without blocking, so the
+// host does not wait for the queued kernels before it can copy the next batch (the caching host
+// allocator keeps the pinned block until the copy is done).
+torch::Tensor Upload(const torch::Tensor& host, torch::Device device) {
+  if (!device.is_cuda()) return host.clone();
+  return host.pin_memory().to(device, /*non_blocking=*/true);
+}
+
+}  // namespace
+
 torch::Tensor ToTensor(const std::vector<float>& v, at::IntArrayRef shape, torch::Device device) {
-  return torch::from_blob(const_cast<float*>(v.data()), shape, torch::kFloat32).clone().to(device);
+  return Upload(torch::from_blob(const_cast<float*>(v.data()), shape, torch::kFloat32), device);
 }
 
 torch::Tensor ToTensor(const std::vector<std::int64_t>& v, at::IntArrayRef shape,
                        torch::Device device) {
-  return torch::from_blob(const_cast<std::int64_t*>(v.data()), shape, torch::kInt64)
-      .clone()
-      .to(device);
+  return Upload(torch::from_blob(const_cast<std::int64_t*>(v.data()), shape, torch::kInt64),
+                device);
 }
 
 torch::Tensor ToBoolTensor(const std::vector<std::uint8_t>& v, at::IntArrayRef shape,
                            torch::Device device) {
-  return torch::from_blob(const_cast<std::uint8_t*>(v.data()), shape, torch::kUInt8)
-      .to(torch::kBool)
-      .to(device);
+  return Upload(
+      torch::from_blob(const_cast<std::uint8_t*>(v.data()), shape, torch::kUInt8).to(torch::kBool),
+      device);
 }
 
 pi05::PrefixInputs BatchPrefix(const Batch& b, const pi05::Pi05Config& cfg, torch::Device device,

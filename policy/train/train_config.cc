@@ -146,7 +146,7 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
   if (f.Has("optim")) {
     YamlFields o = f.Child("optim");
     o.RejectUnknown({"lr", "min_lr_ratio", "warmup_steps", "beta1", "beta2", "eps", "weight_decay",
-                     "grad_clip_norm", "ema_decay"});
+                     "grad_clip_norm", "ema_decay", "flat"});
     c.optim.lr = o.Get<double>("lr", c.optim.lr);
     c.optim.min_lr_ratio = o.Get<double>("min_lr_ratio", c.optim.min_lr_ratio);
     c.optim.warmup_steps = o.Get<int>("warmup_steps", c.optim.warmup_steps);
@@ -156,6 +156,7 @@ TrainConfig LoadTrainConfig(const std::string& path, const std::vector<std::stri
     c.optim.weight_decay = o.Get<double>("weight_decay", c.optim.weight_decay);
     c.optim.grad_clip_norm = o.Get<double>("grad_clip_norm", c.optim.grad_clip_norm);
     c.optim.ema_decay = o.Get<double>("ema_decay", c.optim.ema_decay);
+    c.optim.flat = o.Get<bool>("flat", c.optim.flat);
     FS_CHECK(c.optim.lr > 0, o.Where("lr"), " must be > 0");
     FS_CHECK(c.optim.ema_decay >= 0 && c.optim.ema_decay < 1, o.Where("ema_decay"),
              " must be in [0, 1), got ", c.optim.ema_decay);
@@ -267,6 +268,7 @@ std::string TrainConfigToYaml(const TrainConfig& c) {
   e << YAML::Key << "weight_decay" << YAML::Value << c.optim.weight_decay;
   e << YAML::Key << "grad_clip_norm" << YAML::Value << c.optim.grad_clip_norm;
   e << YAML::Key << "ema_decay" << YAML::Value << c.optim.ema_decay;
+  e << YAML::Key << "flat" << YAML::Value << c.optim.flat;
   e << YAML::EndMap;
   e << YAML::Key << "vlash" << YAML::Value << YAML::BeginMap;
   e << YAML::Key << "max_offset" << YAML::Value << c.max_offset;

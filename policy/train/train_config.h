@@ -52,6 +52,11 @@ struct OptimConfig {
   double weight_decay = 1e-10;  // AdamW decoupled decay (Jetson-PI's value)
   double grad_clip_norm = 1.0;  // global L2 norm; <= 0 disables clipping
   double ema_decay = 0.999;     // EMA of weights, used for the exported checkpoint; 0 = off
+  // true: one contiguous buffer for the weights, gradients and optimizer state, updated in a
+  // few kernels a step (policy/train/optimizer.h), meant for the GPU, where the per-tensor loop
+  // costs launches; not yet measured there (scripts/gpu/train_step_bench.sh), so off by default.
+  // false: torch::optim::AdamW's loop over every tensor, as every shipped checkpoint was trained.
+  bool flat = false;
 };
 
 struct TrainConfig {

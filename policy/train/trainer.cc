@@ -23,6 +23,7 @@
 #include "policy/train/batch_queue.h"
 #include "policy/train/checkpoint.h"
 #include "policy/train/model_config_yaml.h"
+#include "policy/train/optimizer.h"
 #include "policy/train/prefix_cache.h"
 #include "policy/train/torch_helpers.h"
 
@@ -143,8 +144,7 @@ class Trainer {
   bool use_cache_ = false;
   PrefixFrameCache prefix_cache_;
   std::vector<torch::Tensor> params_;
-  std::vector<torch::Tensor> ema_;
-  std::unique_ptr<torch::optim::AdamW> opt_;
+  std::unique_ptr<Optimizer> opt_;
   std::int64_t fitted_steps_ = 0;  // > 0 once fit_schedule has fixed cfg_.steps
 };
 
@@ -258,13 +258,7 @@ void Trainer::SelectTrainable() {
       break;
   }
   FS_CHECK(!params_.empty(), "no trainable parameters");
-  torch::NoGradGuard ng;
-  for (auto& p : params_) ema_.push_back(p.detach().clone());
-  torch::optim::AdamWOptions o(cfg_.optim.lr);
-  o.betas({cfg_.optim.beta1, cfg_.optim.beta2})
-      .eps(cfg_.optim.eps)
-      .weight_decay(cfg_.optim.weight_decay);
-  opt_ = std::make_unique<torch::optim::AdamW>(params_, o);
+  opt_ = MakeOptimizer(cfg_.optim, params_);
 }
 
 std::pair<torch::Tensor, torch::Tensor> Trainer::Loss(const Batch& b, std::int64_t step) {
@@ -388,9 +382,7 @@ torch::Tensor Trainer::MixPredictedFuture(const Batch& b, std::int64_t step,
 void Trainer::UpdateEma(std::int64_t step) {
   if (cfg_.optim.ema_decay <= 0) return;
   // Warm-up of the decay so early exports are not dominated by the random init.
-  const double d = std::min(cfg_.optim.ema_decay, (1.0 + step) / (10.0 + step));
-  torch::NoGradGuard ng;
-  for (size_t i = 0; i < params_.size(); ++i) ema_[i].mul_(d).add_(params_[i].detach(), 1.0 - d);
+  opt_->UpdateEma(std::min(cfg_.optim.ema_decay, (1.0 + step) / (10.0 + step)));
 }
 
 void Trainer::FitSchedule(std::int64_t step, double per_step_s, double elapsed_s) {
@@ -418,10 +410,7 @@ void Trainer::SaveState(std::int64_t step) {
     corr_->save(c);
     ar.write("correction", c);
   }
-  torch::serialize::OutputArchive o;
-  opt_->save(o);
-  ar.write("optimizer", o);
-  for (size_t i = 0; i < ema_.size(); ++i) ar.write("ema." + std::to_string(i), ema_[i]);
+  opt_->Save(ar);
   ar.write("step", torch::tensor(static_cast<int64_t>(step)));
   if (fitted_steps_ > 0) ar.write("fitted_steps", torch::tensor(fitted_steps_));
   const std::string path = state_dir_ + "/state.pt";
@@ -447,16 +436,7 @@ std::int64_t Trainer::LoadState() {
     ar.read("correction", c);
     corr_->load(c);
   }
-  torch::serialize::InputArchive o;
-  ar.read("optimizer", o);
-  opt_->load(o);
-  torch::NoGradGuard ng;
-  for (size_t i = 0; i < ema_.size(); ++i) {
-    torch::Tensor e;
-    ar.read("ema." + std::to_string(i), e);
-    FS_CHECK(e.sizes() == ema_[i].sizes(), path, ": EMA tensor ", i, " has the wrong shape");
-    ema_[i].copy_(e);
-  }
+  opt_->Load(ar, path);
   torch::Tensor st, fitted;
   ar.read("step", st);
   const std::int64_t step = st.item<int64_t>();
@@ -475,14 +455,8 @@ std::int64_t Trainer::LoadState() {
 
 void Trainer::Export(std::int64_t step) {
   torch::NoGradGuard ng;
-  std::vector<torch::Tensor> saved;
   const bool ema = cfg_.optim.ema_decay > 0;
-  if (ema) {
-    for (size_t i = 0; i < params_.size(); ++i) {
-      saved.push_back(params_[i].detach().clone());
-      params_[i].copy_(ema_[i]);
-    }
-  }
+  if (ema) opt_->SwapEma();
   std::map<std::string, std::string> md;
   md["foresight.train_config"] = TrainConfigToYaml(cfg_);
   md["foresight.tokenizer_config"] = cfg_.tokenizer_config;
@@ -501,8 +475,8 @@ void Trainer::Export(std::int64_t step) {
                    cfg_.export_base.empty() ? "" : RepoPath(cfg_.export_base));
   model_->to(device_);
   if (corr_) corr_->to(device_);
-  if (ema)
-    for (size_t i = 0; i < params_.size(); ++i) params_[i].copy_(saved[i]);
+  opt_->Rebind();
+  if (ema) opt_->SwapEma();
 }
 
 // Keeps the CSV rows of steps before `step` (a resumed run rewrites what the killed one logged
@@ -569,8 +543,20 @@ RunSummary Trainer::Run() {
   if (opts_.progress)
     bar = std::make_unique<Progress>(StrCat("train ", TrainModeName(cfg_.mode)), cfg_.steps, start);
   BatchQueue queue(*maker_, start, cfg_.steps, cfg_.workers, cfg_.prefetch_batches);
-  double win_loss = 0, win_aux = 0, win_gn = 0;
+  // The window's sums stay on the device and are read back only at a log row or a state save,
+  // so a step queues its kernels without waiting for the last one to finish.
+  const auto f64 = torch::TensorOptions().dtype(torch::kFloat64).device(device_);
+  torch::Tensor win_loss = torch::zeros({}, f64), win_aux = torch::zeros({}, f64),
+                win_gn = torch::zeros({}, f64);
   int win_n = 0, win_aux_n = 0;  // aux: every step in stage 2, logged steps only in stage 1
+  double shown_loss = 0;         // the progress bar's: the last window's mean
+  // A non-finite loss is caught before its weights are logged or saved.
+  auto check_window = [&](std::int64_t end_step) {
+    if (win_n == 0) return;
+    const double mean = win_loss.item<double>() / win_n;
+    FS_CHECK(std::isfinite(mean), "loss is ", mean, " in steps ", end_step - win_n, "..",
+             end_step - 1, " (run ", cfg_.run, ")");
+  };
   bool first_window = true;
   auto win_t0 = std::chrono::steady_clock::now();
   // fit_schedule times steps [fit_from, fit_at), inside the warm-up, whose learning rate does
@@ -609,52 +595,52 @@ RunSummary Trainer::Run() {
     Batch b = queue.Next();
     FS_CHECK(b.step == step, "batch order broken: got ", b.step, " for step ", step);
     const double lr = LearningRate(cfg_.optim, step, cfg_.steps);
-    for (auto& g : opt_->param_groups())
-      static_cast<torch::optim::AdamWOptions&>(g.options()).lr(lr);
-    opt_->zero_grad();
+    opt_->ZeroGrad();
     auto [loss, aux] = Loss(b, step);
     loss.backward();
-    const double lv = loss.item<double>();
-    FS_CHECK(std::isfinite(lv), "loss is ", lv, " at step ", step, " (run ", cfg_.run, ")");
-    double gn;
-    if (cfg_.optim.grad_clip_norm > 0) {
-      gn = torch::nn::utils::clip_grad_norm_(params_, cfg_.optim.grad_clip_norm);
-    } else {
-      gn = torch::nn::utils::clip_grad_norm_(params_, 1e30);
-    }
-    opt_->step();
+    win_gn.add_(opt_->ClipGradNorm(cfg_.optim.grad_clip_norm));
+    opt_->Step(lr);
     UpdateEma(step);
-    win_loss += lv;
+    win_loss.add_(loss.detach());
     if (aux.defined()) {
-      win_aux += aux.item<double>();
+      win_aux.add_(aux.detach());
       ++win_aux_n;
     }
-    win_gn += gn;
     ++win_n;
     const bool last = step + 1 == cfg_.steps;
     if ((step + 1) % cfg_.log_every == 0 || last) {
+      check_window(step + 1);
       const double dt =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - win_t0).count();
       const double sps = win_n * cfg_.batch_size / std::max(dt, 1e-9);
-      log << step + 1 << "," << win_loss / win_n << "," << lr << "," << win_gn / win_n << "," << sps
-          << "," << (win_aux_n > 0 ? win_aux / win_aux_n : 0.0) << "\n";
+      const double mean_loss = win_loss.item<double>() / win_n;
+      const double mean_aux = win_aux_n > 0 ? win_aux.item<double>() / win_aux_n : 0.0;
+      log << step + 1 << "," << mean_loss << "," << lr << "," << win_gn.item<double>() / win_n
+          << "," << sps << "," << mean_aux << "\n";
       log.flush();
-      if (first_window) sum.first_loss = win_loss / win_n;
+      if (first_window) sum.first_loss = mean_loss;
       first_window = false;
-      sum.last_loss = win_loss / win_n;
-      sum.last_aux = win_aux_n > 0 ? win_aux / win_aux_n : 0.0;
+      sum.last_loss = shown_loss = mean_loss;
+      sum.last_aux = mean_aux;
       sum.samples_per_s = sps;
-      win_loss = win_aux = win_gn = 0;
+      win_loss.zero_();
+      win_aux.zero_();
+      win_gn.zero_();
       win_n = win_aux_n = 0;
       win_t0 = std::chrono::steady_clock::now();
     }
     if (bar) {
       char status[96];
-      std::snprintf(status, sizeof(status), "loss %.4f  %.0f samples/s", lv, sum.samples_per_s);
+      std::snprintf(status, sizeof(status), "loss %.4f  %.0f samples/s", shown_loss,
+                    sum.samples_per_s);
       bar->Advance(1, status);
     }
-    if ((step + 1) % cfg_.checkpoint_every == 0 && !last) SaveState(step + 1);
+    if ((step + 1) % cfg_.checkpoint_every == 0 && !last) {
+      check_window(step + 1);
+      SaveState(step + 1);
+    }
   }
+  check_window(step);
   if (bar) bar->Finish();
   sum.end_step = step;
   sum.planned_steps = cfg_.steps;

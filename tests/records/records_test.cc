@@ -110,6 +110,30 @@ TEST(Jsonl, ResumesAfterATruncatedLastLine) {
   EXPECT_EQ(Slurp(path), Slurp(clean));
 }
 
+TEST(Jsonl, ASecondWriterOfOneLogIsRefusedAndLeavesItIntact) {
+  const std::string path = TempPath("locked.jsonl");
+  fs::remove(path);
+  {
+    EpisodeLogWriter first(path);
+    first.Append(Rec("s", "rtc", 1, true, 0));
+    // The first writer is mid-line: a second one would have cut this off as a crash's leftover.
+    const std::string partial = ToJson(Rec("s", "rtc", 1, true, 1)).dump().substr(0, 20);
+    { std::ofstream(path, std::ios::app | std::ios::binary) << partial; }
+    try {
+      EpisodeLogWriter second(path);
+      FAIL() << "a second writer opened a locked log";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("another process"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(Slurp(path), ToJson(Rec("s", "rtc", 1, true, 0)).dump() + "\n" + partial);
+  }
+  // Once the first is gone the log opens again (the lock died with it).
+  EpisodeLogWriter again(path);
+  again.Append(Rec("s", "rtc", 1, true, 1));
+  EXPECT_EQ(ReadEpisodeLog(path).records.size(), 2u);
+}
+
 TEST(Jsonl, NonFiniteNumbersSurviveAsNull) {
   EpisodeRecord r = Rec("s", "foresight", 3, true);
   r.step_confidence = {std::nan(""), -0.5};

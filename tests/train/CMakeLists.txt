@@ -10,3 +10,5 @@ foresight_add_test(shipped_checkpoints_test SOURCES shipped_checkpoints_test.cc 
 foresight_protobuf_first(shipped_checkpoints_test)
 foresight_add_test(prefix_cache_test SOURCES prefix_cache_test.cc LIBS foresight_train LABELS slow)
 foresight_protobuf_first(prefix_cache_test)
+foresight_add_test(optimizer_test SOURCES optimizer_test.cc LIBS foresight_train)
+foresight_protobuf_first(optimizer_test)

@@ -26,7 +26,6 @@ namespace foresight::train {
 namespace {
 
 namespace fs = std::filesystem;
-using testing::ReadBytes;
 
 class PrefixCacheTest : public testing::TrainRunTest {
  protected:
@@ -122,18 +121,7 @@ TEST_F(PrefixCacheTest, ExpertOnlyCachedBcLearnsFreezesTheVlmAndResumes) {
   EXPECT_GT(frozen, 0);
   EXPECT_GT(changed, 0) << "the expert did not train";
 
-  TrainConfig cfg = with({"steps=10"});
-  Train(cfg, *source_, Opts("full"));
-  RunOptions first = Opts("split");
-  first.stop_at_step = 6;
-  EXPECT_FALSE(Train(cfg, *source_, first).finished);
-  RunOptions second = Opts("split");
-  second.resume = true;
-  EXPECT_TRUE(Train(cfg, *source_, second).finished);
-  const std::string x = ReadBytes((dir_ / "full/checkpoint/model.safetensors").string());
-  ASSERT_FALSE(x.empty());
-  EXPECT_TRUE(x == ReadBytes((dir_ / "split/checkpoint/model.safetensors").string()))
-      << "resumed cached run differs from the uninterrupted one";
+  ExpectResumeEqualsUninterrupted(with({"steps=10"}), 6);
 }
 
 TEST_F(PrefixCacheTest, Stage1TrainsOnCachedPrefixes) {

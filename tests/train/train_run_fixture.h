@@ -67,6 +67,24 @@ class TrainRunTest : public ::testing::Test {
     o.command_line = "test";
     return o;
   }
+  // Trains `cfg` uninterrupted (run "full") and stopped after `stop_at` steps then resumed (run
+  // "split"), and expects the two exports byte-identical.
+  void ExpectResumeEqualsUninterrupted(const TrainConfig& cfg, std::int64_t stop_at) {
+    Train(cfg, *source_, Opts("full"));
+    RunOptions first = Opts("split");
+    first.stop_at_step = stop_at;
+    EXPECT_FALSE(Train(cfg, *source_, first).finished);
+    RunOptions second = Opts("split");
+    second.resume = true;
+    const RunSummary b = Train(cfg, *source_, second);
+    EXPECT_EQ(b.start_step, stop_at);
+    EXPECT_TRUE(b.finished);
+    const std::string x = ReadBytes((dir_ / "full/checkpoint/model.safetensors").string());
+    ASSERT_FALSE(x.empty());
+    EXPECT_TRUE(x == ReadBytes((dir_ / "split/checkpoint/model.safetensors").string()))
+        << "the resumed run's export differs from the uninterrupted one's";
+  }
+
   std::unique_ptr<InMemoryDemoSource> source_;
   std::filesystem::path dir_;
 };

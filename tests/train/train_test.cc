@@ -70,6 +70,46 @@ TEST_F(TrainTest, ResumeEqualsUninterruptedBitwise) {
   EXPECT_EQ(info.metadata.at("foresight.data_hash"), source_->Fingerprint());
 }
 
+TEST_F(TrainTest, FlatOptimizerResumesBitwise) {
+  // Module::load gives the parameters new storage: the flat optimizer must re-attach them.
+  ExpectResumeEqualsUninterrupted(Config({"steps=8", "checkpoint_every=3", "optim.flat=true"}), 5);
+}
+
+TEST_F(TrainTest, FlatAndPerTensorOptimizersTrainTheSameModel) {
+  // The exported (EMA) weights and the logged losses agree up to float rounding, and a state
+  // saved by one optimizer is refused by the other with a message saying which to use.
+  const std::vector<std::string> base = {"steps=8", "log_every=2", "checkpoint_every=1000"};
+  auto with = [&](const std::string& flat) {
+    std::vector<std::string> s = base;
+    s.push_back("optim.flat=" + flat);
+    return Config(s);
+  };
+  RunSummary f = Train(with("true"), *source_, Opts("flat"));
+  RunSummary t = Train(with("false"), *source_, Opts("torch"));
+  EXPECT_NEAR(f.last_loss, t.last_loss, 1e-4 * t.last_loss);
+  const auto [mf, cf] = testing::LoadModelAndCorrection((dir_ / "flat/checkpoint").string());
+  const auto [mt, ct] = testing::LoadModelAndCorrection((dir_ / "torch/checkpoint").string());
+  const auto pf = mf->named_parameters(), pt = mt->named_parameters();
+  ASSERT_EQ(pf.size(), pt.size());
+  double max_diff = 0;
+  for (const auto& kv : pf)
+    max_diff = std::max(max_diff, (kv.value() - pt[kv.key()]).abs().max().item<double>());
+  EXPECT_LT(max_diff, 1e-5);
+
+  RunOptions stop = Opts("switch");
+  stop.stop_at_step = 3;
+  Train(with("true"), *source_, stop);
+  RunOptions resume = Opts("switch");
+  resume.resume = true;
+  try {
+    Train(with("false"), *source_, resume);
+    FAIL() << "resumed a flat optimizer's state with the per-tensor one";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("state.pt"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("optim.flat: true"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(TrainTest, FitScheduleShortensTheStepsToTheBudgetAndKeepsThemOnResume) {
   // Far more steps than fit in 3 s: the fit (timed over warm-up steps 10-29) cuts them.
   TrainConfig cfg = Config({"steps=1000000", "optim.warmup_steps=30", "checkpoint_every=1000"});

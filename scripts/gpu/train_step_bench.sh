@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# GPU machine (device tool), from the repository root with .gpu-debs carried (checkpoints/ is
+# not read: move it aside if the carry is over 64 MiB):
+#   builds bench/micro/train_step_bench against pip torch and runs it: training samples/s of
+#   configs/train/bc_small.yaml by batch (256, then 64) and optimizer (optim.flat false / true),
+#   bf16 autocast, 14 loader workers, synthetic demos.
+# Writes into $OUT: train_step_bench.txt (the table as it runs, so a call cut short keeps what
+# finished) and train_step_bench.json (Google Benchmark's, at the end), build logs on failure.
+set -uo pipefail
+cd "$(dirname "$0")/../.."
+OUT="${OUT:-out/gpu}"
+mkdir -p "$OUT"
+source scripts/gpu/env.sh
+nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv,noheader | tee "$OUT/gpu.txt"
+t0=$(date +%s)
+FS_BUILD_LOGS="$OUT" fs_build_gpu -DFORESIGHT_BUILD_TESTS=OFF train_step_bench || exit 1
+echo "build: $(( $(date +%s) - t0 )) s" | tee -a "$OUT/gpu.txt"
+rm -f "$OUT/cmake.log" "$OUT/build.log"
+build-gpu/bench/micro/train_step_bench --benchmark_filter="${FS_BENCH_FILTER:-BM_TrainStep/(256|64)/}" \
+  --benchmark_out="$OUT/train_step_bench.json" --benchmark_out_format=json 2>&1 |
+  tee "$OUT/train_step_bench.txt"
