@@ -550,12 +550,14 @@ RunSummary Trainer::Run() {
                 win_gn = torch::zeros({}, f64);
   int win_n = 0, win_aux_n = 0;  // aux: every step in stage 2, logged steps only in stage 1
   double shown_loss = 0;         // the progress bar's: the last window's mean
-  // A non-finite loss is caught before its weights are logged or saved.
+  // The window's mean loss (0 for an empty window); a non-finite one is caught before its
+  // weights are logged or saved.
   auto check_window = [&](std::int64_t end_step) {
-    if (win_n == 0) return;
+    if (win_n == 0) return 0.0;
     const double mean = win_loss.item<double>() / win_n;
     FS_CHECK(std::isfinite(mean), "loss is ", mean, " in steps ", end_step - win_n, "..",
              end_step - 1, " (run ", cfg_.run, ")");
+    return mean;
   };
   bool first_window = true;
   auto win_t0 = std::chrono::steady_clock::now();
@@ -609,11 +611,10 @@ RunSummary Trainer::Run() {
     ++win_n;
     const bool last = step + 1 == cfg_.steps;
     if ((step + 1) % cfg_.log_every == 0 || last) {
-      check_window(step + 1);
+      const double mean_loss = check_window(step + 1);
       const double dt =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - win_t0).count();
       const double sps = win_n * cfg_.batch_size / std::max(dt, 1e-9);
-      const double mean_loss = win_loss.item<double>() / win_n;
       const double mean_aux = win_aux_n > 0 ? win_aux.item<double>() / win_aux_n : 0.0;
       log << step + 1 << "," << mean_loss << "," << lr << "," << win_gn.item<double>() / win_n
           << "," << sps << "," << mean_aux << "\n";
