@@ -3,7 +3,8 @@
 # .gpu-debs carried. Call it again and again (each call < 10 minutes) until it prints
 # "pipeline: all done":
 #   first call: builds, starts scripts/gpu/pipeline_bg.sh in its own process session (demos ->
-#               BC and VLASH in parallel -> correction stages 1, 2 -> eval-correction), then runs
+#               BC and VLASH in parallel -> correction stages 1, 2 -> eval-correction; FS_TRAIN_BENCH=1
+#               runs bench/micro/train_step_bench before it), then runs
 #               the model check (CUDA tests, HF parity, bf16 timings) in the foreground;
 #   later calls: wait for the background stages, printing their progress.
 # FS_SKIP_MODEL_CHECK=1 leaves the model check out (the first call then waits too), for a short
@@ -38,9 +39,18 @@ if [ ! -f "$STATE/started" ]; then
   t=$(date +%s)
   targets=(foresight)  # the CUDA tests only when the model check runs (saves build time)
   [ "${FS_SKIP_MODEL_CHECK:-0}" != 1 ] && targets+=(policy_device_test policy_model_test)
+  [ "${FS_TRAIN_BENCH:-0}" = 1 ] && targets+=(train_step_bench)
   FS_BUILD_LOGS="$STATE" fs_build_gpu -k "${targets[@]}"
   echo "build: $(( $(date +%s) - t )) s"
   [ -x build-gpu/app/foresight ] || { tail -40 "$STATE/build.log"; exit 1; }
+  # FS_TRAIN_BENCH=1: bench/micro/train_step_bench (optim.flat against per-tensor AdamW, batch
+  # 256 and 64) before the demos take the cores, into $OUT/train_step_bench.{txt,json}.
+  if [ "${FS_TRAIN_BENCH:-0}" = 1 ] && [ -x build-gpu/bench/micro/train_step_bench ]; then
+    timeout 240 build-gpu/bench/micro/train_step_bench \
+      --benchmark_filter="${FS_BENCH_FILTER:-BM_TrainStep/(256|64)/|BM_OptimizerStep}" \
+      --benchmark_out="$OUT/train_step_bench.json" --benchmark_out_format=json 2>&1 |
+      tee "$OUT/train_step_bench.txt"
+  fi
   touch "$STATE/started"
   setsid nohup bash scripts/gpu/pipeline_bg.sh >"$STATE/bg.log" 2>&1 </dev/null &
   echo "background pipeline started (pid $!)"

@@ -68,10 +68,20 @@ train() {  # train RUN MINUTES CLI-WORDS...
 # FS_BC_FIT=1 passes --fit-schedule: the run times its warm-up and cuts FS_BC_STEPS (then a
 # ceiling) to what ends inside FS_BC_MIN, for a machine whose speed is not known in advance.
 # FS_BC_BATCH sets both runs' batch size; FS_NO_VLASH=1 trains BC alone, with all 14 workers.
+# FS_VLASH_ONLY=1 trains VLASH alone (14 workers) and stops: VLASH catching up with a base that
+# was trained on its own, on the same recipe (FS_BC_STEPS, FS_BC_BATCH; leave FS_BC_FIT off and
+# give the base's fitted step count, so both see the same samples).
 bc_args=(${FS_BC_STEPS:+--set "steps=$FS_BC_STEPS"} ${FS_BC_BATCH:+--set "batch_size=$FS_BC_BATCH"})
 [ "${FS_BC_FIT:-0}" = 1 ] && bc_args+=(--fit-schedule)
 workers=7
-[ "${FS_NO_VLASH:-0}" = 1 ] && workers=14
+[ "${FS_NO_VLASH:-0}" = 1 ] || [ "${FS_VLASH_ONLY:-0}" = 1 ] && workers=14
+if [ "${FS_VLASH_ONLY:-0}" = 1 ]; then
+  train vlash_small "${FS_BC_MIN:-7}" vlash --config configs/train/vlash_small.yaml \
+    --set workers=$workers ${FS_VLASH_INIT:+--set "init_from=$FS_VLASH_INIT"} "${bc_args[@]}"
+  stamp "all done (FS_VLASH_ONLY)"
+  touch "$STATE/all.done"
+  exit 0
+fi
 if [ -z "${FS_BASE:-}" ]; then
   train bc_small "${FS_BC_MIN:-7}" bc --config configs/train/bc_small.yaml --set workers=$workers \
     ${FS_BC_INIT:+--set "init_from=$FS_BC_INIT"} "${bc_args[@]}" &
