@@ -20,7 +20,7 @@ constexpr int kRegressionExitCode = 3;
 std::vector<EpisodeRecord> LoadRun(const std::string& dir) {
   FS_CHECK(std::filesystem::is_directory(dir), dir, ": not a run directory");
   std::vector<EpisodeRecord> records = ReadRunRecords(dir);
-  FS_CHECK(!records.empty(), dir, ": no episode records (episodes*.jsonl)");
+  FS_CHECK(!records.empty(), dir, ": no episode records (episodes*.jsonl or episodes*.jsonl.gz)");
   return records;
 }
 

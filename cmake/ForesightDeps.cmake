@@ -18,6 +18,9 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(nlohmann_json 3.10 REQUIRED CONFIG)
 find_package(yaml-cpp REQUIRED CONFIG)  # target: yaml-cpp (0.7 has no namespace)
 find_package(HDF5 REQUIRED COMPONENTS C)
+# Optional: reading gzip-packed episode logs (results/full/episodes.jsonl.gz) in report and
+# compare. The GPU machine's tree may lack its headers; runs there only write plain logs.
+find_package(ZLIB)
 
 if(FORESIGHT_BUILD_TESTS)
   find_package(GTest REQUIRED CONFIG)

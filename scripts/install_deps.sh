@@ -7,7 +7,7 @@ PACKAGES=(
   libmujoco-dev libqhull-dev libosmesa6-dev libegl1 libegl-mesa0
   libtorch-dev libopenblas0-pthread
   libeigen3-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libstb-dev
-  libhdf5-dev libsentencepiece-dev
+  libhdf5-dev libsentencepiece-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   ffmpeg gnuplot-nox
 )

@@ -1,19 +1,66 @@
 #include "bench/records/jsonl.h"
 
+#ifdef FORESIGHT_HAVE_ZLIB
+#include <zlib.h>
+#endif
+
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "core/error.h"
 
 namespace foresight {
 
+namespace {
+
+bool EndsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// The whole decompressed text of a gzip file (a packed log is read once, by report and compare).
+std::string ReadGzip(const std::string& path) {
+#ifndef FORESIGHT_HAVE_ZLIB
+  throw Error(StrCat(path,
+                     ": this build has no zlib (install zlib1g-dev and rebuild), or unpack "
+                     "it with gunzip -k"));
+#else
+  gzFile f = gzopen(path.c_str(), "rb");
+  FS_CHECK(f != nullptr, path, ": cannot be read");
+  std::string text;
+  char buf[1 << 16];
+  int n = 0;
+  while ((n = gzread(f, buf, sizeof(buf))) > 0) text.append(buf, static_cast<size_t>(n));
+  int err = Z_OK;
+  const std::string msg = n < 0 ? gzerror(f, &err) : "";
+  gzclose(f);
+  FS_CHECK(n == 0, path, ": not a readable gzip file (", msg, ")");
+  return text;
+#endif
+}
+
+}  // namespace
+
+bool IsPackedLog(const std::string& path) { return EndsWith(path, ".jsonl.gz"); }
+
 EpisodeLog ReadEpisodeLog(const std::string& path) {
   EpisodeLog log;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    FS_CHECK(!std::filesystem::exists(path), path, ": cannot be read");
-    return log;
+  std::ifstream file;
+  std::istringstream packed;
+  std::istream* stream = &file;
+  if (IsPackedLog(path)) {
+    if (!std::filesystem::exists(path)) return log;
+    packed.str(ReadGzip(path));
+    stream = &packed;
+  } else {
+    file.open(path, std::ios::binary);
+    if (!file) {
+      FS_CHECK(!std::filesystem::exists(path), path, ": cannot be read");
+      return log;
+    }
   }
+  std::istream& in = *stream;
   // streamed line by line: a full sweep's log is large
   std::string line;
   long long offset = 0;
@@ -27,7 +74,8 @@ EpisodeLog ReadEpisodeLog(const std::string& path) {
     }
     nlohmann::json j = nlohmann::json::parse(line, nullptr, /*allow_exceptions=*/false);
     if (j.is_discarded()) {
-      FS_CHECK(!complete, where, ": not valid JSON");
+      // a packed log was written whole: a cut last line there is damage, not an interrupted run
+      FS_CHECK(!complete && !IsPackedLog(path), where, ": not valid JSON");
       log.truncated_tail = true;  // an interrupted write: that episode will be rerun
       break;
     }

@@ -27,7 +27,11 @@ struct EpisodeLog {
 // Reads `path`; a missing file gives an empty log. A last line without its newline that does
 // not parse is an interrupted write and is ignored; any other bad line throws foresight::Error
 // naming "<path>:<line>". Duplicate keys throw too (a sweep must never repeat an episode).
+// A path ending in ".jsonl.gz" is a packed log (gzip; results/full ships its records so) and is
+// read whole; its last line must be complete too. Only readers take packed logs: sweeps append
+// to plain ones.
 EpisodeLog ReadEpisodeLog(const std::string& path);
+bool IsPackedLog(const std::string& path);
 
 class EpisodeLogWriter {
  public:

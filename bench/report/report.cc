@@ -210,7 +210,8 @@ ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) 
            options.inits.ToString());
   ReportOutputs out;
   std::vector<EpisodeRecord> all = ReadRunRecords(dir);
-  FS_CHECK(!all.empty(), dir, ": no episode records (episodes*.jsonl) to report");
+  FS_CHECK(!all.empty(), dir,
+           ": no episode records (episodes*.jsonl or episodes*.jsonl.gz) to report");
   std::optional<SweepConfig> config;
   const std::string cfg = dir + "/config.resolved.yaml";
   if (fs::exists(cfg)) {

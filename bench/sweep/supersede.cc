@@ -18,6 +18,7 @@ namespace fs = std::filesystem;
 SupersedeSummary SupersedeMethods(const std::string& dir, const std::set<std::string>& methods) {
   SupersedeSummary sum;
   for (const std::string& path : RunLogFiles(dir)) {
+    FS_CHECK(!IsPackedLog(path), path, ": a packed episode log cannot be rewritten; unpack it");
     const FileLock lock(path, "episode log");  // no run appends while it is rewritten
     const EpisodeLog log = ReadEpisodeLog(path);
     std::ifstream in(path, std::ios::binary);

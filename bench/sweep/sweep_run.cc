@@ -47,7 +47,7 @@ std::string UtcNow() {
 
 bool IsLogFile(const fs::path& p) {
   const std::string name = p.filename().string();
-  return name.rfind("episodes", 0) == 0 && p.extension() == ".jsonl";
+  return name.rfind("episodes", 0) == 0 && (p.extension() == ".jsonl" || IsPackedLog(name));
 }
 
 // Same episode, possibly run twice (e.g. a shard file and the merged file).
@@ -213,6 +213,15 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
   SweepSummary sum;
   sum.out_dir = options.out_dir.empty() ? RepoPath("results/" + config.name) : options.out_dir;
   fs::create_directories(sum.out_dir);
+  for (const std::string& f : RunLogFiles(sum.out_dir)) {
+    // Its records would count as done but could be neither superseded nor merged into.
+    FS_CHECK(!IsPackedLog(f), f,
+             ": a packed (gzip) episode log; a sweep appends to plain logs only: unpack it "
+             "(gunzip -c ",
+             f, " > ", sum.out_dir,
+             "/episodes.jsonl, then move the .gz away) or "
+             "use another --out");
+  }
   const std::vector<SweepPoint> all = ExpandSweep(config);
   ValidateSweep(config, all);
   WriteConfig(config, sum.out_dir);

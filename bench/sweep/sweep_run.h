@@ -72,13 +72,15 @@ void StopOnInterrupt(SweepOptions* options);
 // the sweep stopped early; returns otherwise.
 void ThrowIfInterrupted(const SweepSummary& summary, const std::string& how_to_resume);
 
-// The episodes*.jsonl files directly inside `dir`, sorted (none if it does not exist).
+// The episodes*.jsonl files directly inside `dir`, and packed episodes*.jsonl.gz ones (read by
+// report and compare; a sweep refuses a directory holding one), sorted (none if `dir` does not
+// exist).
 std::vector<std::string> RunLogFiles(const std::string& dir);
 
 // The JSONL file of a shard inside `dir`.
 std::string ShardLogPath(const std::string& dir, const Shard& shard);
 
-// Every record in dir's episodes*.jsonl files, deduplicated by EpisodeKey (identical records
+// Every record in dir's episodes*.jsonl(.gz) files, deduplicated by EpisodeKey (identical records
 // apart from wall_time_s; a conflicting duplicate throws).
 std::vector<EpisodeRecord> ReadRunRecords(const std::string& dir);
 

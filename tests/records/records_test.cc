@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -183,6 +184,50 @@ TEST(Jsonl, MissingFileIsEmptyCorruptMiddleLineIsAnError) {
     out << line << "\n" << line << "\n";
   }
   EXPECT_THROW(ReadEpisodeLog(dup), Error);
+}
+
+// gzip(1) writes the packed file, as scripts/full_sweep.sh does.
+void Gzip(const std::string& path) {
+  ASSERT_EQ(std::system(("gzip -f -9 '" + path + "'").c_str()), 0) << path;
+}
+
+TEST(Jsonl, PackedLogReadsAsThePlainOneAndADamagedOneNamesItsFile) {
+  const std::string path = TempPath("packed.jsonl");
+  {
+    std::ofstream out(path, std::ios::trunc);
+    for (int i = 0; i < 3; ++i) out << ToJson(Rec("s", "rtc", i, i != 1)).dump() << "\n";
+  }
+  const EpisodeLog plain = ReadEpisodeLog(path);
+  Gzip(path);
+  ASSERT_FALSE(fs::exists(path));
+  const EpisodeLog packed = ReadEpisodeLog(path + ".gz");
+  ASSERT_EQ(packed.records.size(), 3u);
+  EXPECT_EQ(packed.completed, plain.completed);
+  for (size_t i = 0; i < 3; ++i) {
+    EXPECT_EQ(ToJson(packed.records[i]), ToJson(plain.records[i])) << i;
+  }
+  EXPECT_TRUE(ReadEpisodeLog(TempPath("absent.jsonl.gz")).records.empty());
+
+  // A cut last line is an interrupted write in a plain log, damage in a packed one.
+  const std::string cut = TempPath("cut.jsonl");
+  { std::ofstream(cut, std::ios::trunc) << ToJson(Rec("s", "rtc", 1, true)).dump() << "\n{\"sui"; }
+  EXPECT_TRUE(ReadEpisodeLog(cut).truncated_tail);
+  Gzip(cut);
+  try {
+    ReadEpisodeLog(cut + ".gz");
+    FAIL() << "a packed log with a cut last line was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("cut.jsonl.gz:2"), std::string::npos) << e.what();
+  }
+  // Not gzip at all (a truncated download, a renamed file).
+  const std::string bogus = TempPath("bogus.jsonl.gz");
+  { std::ofstream(bogus, std::ios::trunc) << "\x1f\x8b\x08 not really"; }
+  try {
+    ReadEpisodeLog(bogus);
+    FAIL() << "a broken gzip file was read";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bogus.jsonl.gz"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Wilson, KnownValues) {

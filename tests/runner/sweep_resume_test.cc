@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -538,6 +539,44 @@ TEST(SweepResume, BalancedReportTakesEachSuitesCompletePrefix) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("config.resolved.yaml"), std::string::npos) << e.what();
   }
+}
+
+// results/full ships its records packed (episodes.jsonl.gz): report and compare read them as
+// they are; a sweep refuses to resume there (packed records could be neither appended to nor
+// superseded) and leaves the file alone.
+TEST(SweepResume, PackedRecordsReportAsPlainOnesAndASweepRefusesThem) {
+  const std::string root = testing::TempDir("packed");
+  const SweepConfig c = LoadSweepConfig(
+      testing::WriteFile(root + "/c.yaml",
+                         "name: packed\nmax_policy_steps: 25\npolicy: {name: scripted}\n"
+                         "suites: [libero_spatial]\ntasks: [0]\ninit_states: 2\n"
+                         "methods: [sync, naive_async]\nlatency_steps: [2]\n"));
+  const std::string plain = root + "/plain", packed = root + "/packed";
+  ASSERT_TRUE(RunSweep(c, Opts(plain, 1)).complete);
+  std::filesystem::create_directories(packed);
+  std::filesystem::copy_file(plain + "/config.resolved.yaml", packed + "/config.resolved.yaml");
+  std::filesystem::copy_file(plain + "/episodes.jsonl", packed + "/episodes.jsonl");
+  ASSERT_EQ(std::system(("gzip -9 '" + packed + "/episodes.jsonl'").c_str()), 0);
+  const std::string gz = packed + "/episodes.jsonl.gz";
+  ASSERT_EQ(RunLogFiles(packed), std::vector<std::string>{gz});
+  EXPECT_EQ(Lines(packed), Lines(plain));
+  ReportOptions o;
+  o.plots = false;
+  o.out_dir = root + "/report_plain";
+  const std::string plain_table = WriteReport(plain, o).table_markdown;
+  o.out_dir = root + "/report_packed";
+  EXPECT_EQ(WriteReport(packed, o).table_markdown, plain_table);
+
+  const auto size = std::filesystem::file_size(gz);
+  try {
+    RunSweep(c, Opts(packed, 1));
+    ADD_FAILURE() << "a sweep resumed over a packed log";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(gz), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("gunzip"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(std::filesystem::file_size(gz), size);
+  EXPECT_FALSE(std::filesystem::exists(packed + "/episodes.jsonl"));
 }
 
 }  // namespace
