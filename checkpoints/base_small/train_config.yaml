@@ -4,10 +4,10 @@ model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
 init_from: checkpoints/base_small
 export_base: ""
-steps: 6000
-batch_size: 64
+steps: 7649
+batch_size: 256
 seed: 42
-workers: 7
+workers: 14
 prefetch_batches: 32
 torch_threads: 0
 device: auto
@@ -50,3 +50,5 @@ correction:
   cache_hidden: true
   residual_mean: false
   delta_tokens: false
+  future_state: false
+  predicted_future: 0

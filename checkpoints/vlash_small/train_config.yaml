@@ -4,10 +4,10 @@ model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
 init_from: checkpoints/vlash_small
 export_base: ""
-steps: 6000
-batch_size: 64
+steps: 7301
+batch_size: 256
 seed: 42
-workers: 7
+workers: 14
 prefetch_batches: 32
 torch_threads: 0
 device: auto
@@ -39,6 +39,7 @@ optim:
   weight_decay: 1e-10
   grad_clip_norm: 1
   ema_decay: 0.999
+  flat: false
 vlash:
   max_offset: 10
 correction:
@@ -50,3 +51,5 @@ correction:
   cache_hidden: true
   residual_mean: false
   delta_tokens: false
+  future_state: false
+  predicted_future: 0

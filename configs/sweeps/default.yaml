@@ -22,12 +22,13 @@ latency_steps: [1, 5, 9]
 expert_latency_steps: auto
 sync_latency_steps: [0]
 # Algorithm 1 skips the VLM when the confidence (the head's estimate of -L_pred) is above theta,
-# so theta lives on the shipped module's error scale: -1.5 is about its mean held-out error at
-# Delta = 1 (1.38 since 2026-12-23, 1.58 before; results/train/correction_eval.md), i.e. skip
-# when the prediction is expected to be as good as a one-step-ahead one. Recalibrate from that
-# table when the module changes (kept at -1.5 while the rule moves it by 0.1 or so):
+# so theta lives on the shipped module's error scale: minus about its mean held-out error at
+# Delta = 1 (results/train/correction_eval.md), i.e. skip when the prediction is expected to be
+# as good as a one-step-ahead one. Recalibrate from that table when the module changes (kept
+# while the rule moves it by 0.1 or so): -1.0 since 2026-12-24 (error 0.93 on the module
+# retrained on the batch-256 base), -1.5 before (1.38 since 2026-12-23, 1.58 before that);
 # at -0.5 (the value before 2026-12-15) the confidence almost never got above theta.
-theta: -1.5
+theta: -1.0
 theta_ablation:
   suites: [libero_spatial]
   latency_steps: [5]

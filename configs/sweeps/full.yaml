@@ -24,8 +24,8 @@ methods: [sync, naive_async, rtc, vlash, foresight, foresight_sched]
 latency_steps: [1, 2, 3, 4, 5, 6, 7, 8, 9]
 expert_latency_steps: auto
 sync_latency_steps: [0]
-theta: -1.5  # as configs/sweeps/default.yaml explains
+theta: -1.0  # as configs/sweeps/default.yaml explains (-1.5 in results/full, the 2026-12-23 set)
 theta_ablation:
   suites: [libero_spatial]
   latency_steps: [5]
-  thetas: [-0.5, -1.0, -1.25, -1.75, -2.0, -2.5, -3.0, -4.0]
+  thetas: [-0.5, -1.25, -1.5, -1.75, -2.0, -2.5, -3.0, -4.0]

@@ -1,5 +1,7 @@
 # foresight with the expert's future state (checkpoints/foresight_state_small: stage 1 continued
-# with correction.future_state, the schedulers' future_state on) at the full sweep's points of
+# with correction.future_state, the schedulers' future_state on; not in the tree since the
+# 2026-12-24 set replaced the foresight_small it was made from: remake it first with the command
+# in results/foresight_future_state/README.md) at the full sweep's points of
 # init states 0-3, Delta 1, 5, 9, on LIBERO-Spatial, -Object and -Goal: same seeds and batch
 # groups as configs/sweeps/full.yaml, so every episode pairs with results/full's foresight and
 # foresight_sched records (results/foresight_future_state/README.md).

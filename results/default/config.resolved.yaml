@@ -1,9 +1,9 @@
 # Resolved sweep config (every default explicit); rerun with
 #   foresight eval --config /work/main/out/default/config.resolved.yaml
 # source config: /work/main/configs/sweeps/default.yaml
-# git revision: 6f6c6871a577-dirty
-# machine: vm, 2 cores, Linux 6.18.44-fc-v5701 x86_64, OpenBLAS Haswell
-# started: 2026-12-23T19:27:02Z
+# git revision: bfe13da51b21-dirty
+# machine: vm, 2 cores, Linux 7.3.0-fc-v793 x86_64, OpenBLAS Haswell
+# started: 2026-12-24T21:08:16Z
 name: default
 seed: 0
 control_hz: 20
@@ -33,7 +33,7 @@ methods: [sync, naive_async, rtc, vlash, foresight, foresight_sched]
 latency_steps: [1, 5, 9]
 expert_latency_steps: auto
 sync_latency_steps: [0]
-theta: -1.5
+theta: -1
 schedulers: {}
 theta_ablation:
   suites: [libero_spatial]

@@ -99,28 +99,5 @@ TEST(ShippedCheckpoints, ForesightDeltaLoadsOnItsBaseAndPredicts) {
   ExpectSaneChunk(policy->Denoise(*prefix, req), caps.chunk_len, "foresight");
 }
 
-// The future-state experiment: a delta on base_small that adds a state MLP its base lacks; it
-// takes future tokens and a state together, and the state changes the chunk.
-TEST(ShippedCheckpoints, ForesightStateTakesTokensAndAState) {
-  auto policy = LoadTrainedPolicy(RepoPath("checkpoints/foresight_state_small"));
-  const PolicyCapabilities caps = policy->capabilities();
-  ASSERT_TRUE(caps.future_correction);
-  ASSERT_TRUE(caps.state_conditioning);
-  const Observation o = TestObservation();
-  auto prefix = policy->EncodePrefix(o, kPrompt);
-  FuturePrediction f = PredictThreeStepsAhead(*policy, *prefix, o);
-  ASSERT_NE(f.tokens, nullptr);
-  DenoiseRequest req;
-  req.noise_seed = 7;
-  req.future = f.tokens.get();
-  req.state = &o.proprio;
-  const ActionChunk a = policy->Denoise(*prefix, req);
-  ExpectSaneChunk(a, caps.chunk_len, "foresight_state");
-  Proprio moved = o.proprio;
-  moved[2] -= 0.2;
-  req.state = &moved;
-  EXPECT_NE(policy->Denoise(*prefix, req), a);
-}
-
 }  // namespace
 }  // namespace foresight::train

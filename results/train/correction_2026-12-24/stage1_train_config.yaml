@@ -2,9 +2,9 @@ run: correction1_small
 mode: correction1
 model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
-init_from: checkpoints/foresight_small
-export_base: checkpoints/base_small
-steps: 4000
+init_from: /work/aside/cand/checkpoint
+export_base: /work/aside/cand/checkpoint
+steps: 5800
 batch_size: 64
 seed: 42
 workers: 1
@@ -30,24 +30,26 @@ augment:
   brightness: 0.10000000000000001
   contrast: 0.10000000000000001
 optim:
-  lr: 0.00014999999999999999
+  lr: 0.00029999999999999997
   min_lr_ratio: 0.10000000000000001
-  warmup_steps: 100
+  warmup_steps: 200
   beta1: 0.90000000000000002
   beta2: 0.94999999999999996
   eps: 1e-08
   weight_decay: 1e-10
   grad_clip_norm: 1
   ema_decay: 0.999
+  flat: false
 vlash:
   max_offset: 10
 correction:
   delta_max: 10
   train_vlm: false
-  train_reducer: false
+  train_reducer: true
   confidence_loss: paper
   confidence_lambda: 0.10000000000000001
   cache_hidden: true
   residual_mean: false
   delta_tokens: true
-  future_state: true
+  future_state: false
+  predicted_future: 0
