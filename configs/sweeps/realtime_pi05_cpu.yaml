@@ -17,4 +17,4 @@ init_states: 2
 methods: [sync, naive_async, rtc, vlash, foresight, foresight_sched]
 latency_steps: [1]
 sync_latency_steps: [1]
-theta: -1.5  # as configs/sweeps/default.yaml explains
+theta: -1.5  # the rule of configs/sweeps/default.yaml for the 2026-12-23 set, which made its results (-1.0 since)

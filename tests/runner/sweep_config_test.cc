@@ -41,7 +41,7 @@ TEST(SweepConfig, DefaultExpandsToTheProduct) {
   const SweepConfig c = LoadSweepConfig(RepoPath("configs/sweeps/default.yaml"), kScriptedPolicy);
   const auto points = ExpandSweep(c);
   // 4 suites x 2 tasks x 2 inits x (sync once + 5 methods x 3 Delta) + theta ablation
-  // (1 suite x 2 tasks x 2 inits x 4 thetas other than the main -1.5; foresight at Delta 5 is
+  // (1 suite x 2 tasks x 2 inits x 4 thetas other than the main -1.0; foresight at Delta 5 is
   // already in the main product)
   EXPECT_EQ(points.size(), 4u * 2 * 2 * 16 + 2 * 2 * 4);
   std::set<std::string> keys;
