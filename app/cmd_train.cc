@@ -79,6 +79,13 @@ void RunTrain(const char* mode, const TrainCliOptions& o) {
   InstallInterruptHandler();
   ro.interrupt = &InterruptRequested();
   train::RunSummary s = train::Train(cfg, ro);
+  if (s.end_step == s.start_step && !s.interrupted) {  // nothing trained: no losses to show
+    std::printf("run %s (%s): %s at step %lld of %lld%s\n", cfg.run.c_str(),
+                train::TrainModeName(cfg.mode), s.finished ? "already finished" : "no step done",
+                static_cast<long long>(s.end_step), static_cast<long long>(s.planned_steps),
+                s.finished ? StrCat(", exported ", s.export_dir).c_str() : ", not finished");
+    return;
+  }
   std::printf("run %s (%s): steps %lld -> %lld of %lld, loss %.5f -> %.5f, %.1f samples/s%s\n",
               cfg.run.c_str(), train::TrainModeName(cfg.mode), static_cast<long long>(s.start_step),
               static_cast<long long>(s.end_step), static_cast<long long>(s.planned_steps),

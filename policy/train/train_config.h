@@ -52,11 +52,13 @@ struct OptimConfig {
   double weight_decay = 1e-10;  // AdamW decoupled decay (Jetson-PI's value)
   double grad_clip_norm = 1.0;  // global L2 norm; <= 0 disables clipping
   double ema_decay = 0.999;     // EMA of weights, used for the exported checkpoint; 0 = off
-  // true: one contiguous buffer for the weights, gradients and optimizer state, updated in a
-  // few kernels a step (policy/train/optimizer.h), meant for the GPU, where the per-tensor loop
-  // costs launches; not yet measured there (scripts/gpu/train_step_bench.sh), so off by default.
-  // false: torch::optim::AdamW's loop over every tensor, as every shipped checkpoint was trained.
-  bool flat = false;
+  // true (default): one contiguous buffer for the weights, gradients and optimizer state,
+  // updated in a few kernels a step (policy/train/optimizer.h). On an H100 it made a batch-256
+  // step of configs/train/bc_small.yaml 22% shorter (results/perf/train_data.md); on the CPU the
+  // two are equal within noise. false: torch::optim::AdamW's loop over every tensor, as the
+  // checkpoints before 2026-12-25 were trained (their train_config.yaml says flat: false, or
+  // nothing when they predate the field); a state saved by one is refused by the other.
+  bool flat = true;
 };
 
 struct TrainConfig {

@@ -54,3 +54,13 @@ fs_build_gpu() {
   cmake --build "$dir" -j"$(nproc)" --target "$@" "${keep[@]}" >"$logs/build.log" 2>&1 ||
     { grep -E "error|FAILED" "$logs/build.log" | head -30; return 1; }
 }
+
+# fs_train_step_bench OUTDIR [TIMEOUT_S]: bench/micro/train_step_bench, built by fs_build_gpu, on
+# FS_BENCH_FILTER (default: training steps at batch 256 and 64 by optimizer, then the optimizer
+# alone) into OUTDIR/train_step_bench.{txt,json}; TIMEOUT_S 0 (the default) sets no limit.
+fs_train_step_bench() {
+  timeout "${2:-0}" build-gpu/bench/micro/train_step_bench \
+    --benchmark_filter="${FS_BENCH_FILTER:-BM_TrainStep/(256|64)/|BM_OptimizerStep}" \
+    --benchmark_out="$1/train_step_bench.json" --benchmark_out_format=json 2>&1 |
+    tee "$1/train_step_bench.txt"
+}

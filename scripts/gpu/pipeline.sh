@@ -46,10 +46,16 @@ if [ ! -f "$STATE/started" ]; then
   # FS_TRAIN_BENCH=1: bench/micro/train_step_bench (optim.flat against per-tensor AdamW, batch
   # 256 and 64) before the demos take the cores, into $OUT/train_step_bench.{txt,json}.
   if [ "${FS_TRAIN_BENCH:-0}" = 1 ] && [ -x build-gpu/bench/micro/train_step_bench ]; then
-    timeout 240 build-gpu/bench/micro/train_step_bench \
-      --benchmark_filter="${FS_BENCH_FILTER:-BM_TrainStep/(256|64)/|BM_OptimizerStep}" \
-      --benchmark_out="$OUT/train_step_bench.json" --benchmark_out_format=json 2>&1 |
-      tee "$OUT/train_step_bench.txt"
+    fs_train_step_bench "$OUT" 240
+    # FS_BC_FLAT=auto trains with whichever optimizer the bench found faster at batch 256
+    # (flat only when it is at least 5% faster: the per-tensor loop trained every checkpoint).
+    python3 - "$OUT/train_step_bench.json" >"$STATE/optim_flat" <<'PY' || echo false >"$STATE/optim_flat"
+import json, sys
+rate = {b["name"].split("/")[2]: b.get("samples_per_s", 0)
+        for b in json.load(open(sys.argv[1]))["benchmarks"] if b["name"].startswith("BM_TrainStep/256/")}
+print("true" if rate.get("1", 0) >= 1.05 * rate.get("0", float("inf")) else "false")
+PY
+    echo "optim.flat for FS_BC_FLAT=auto: $(cat "$STATE/optim_flat")"
   fi
   touch "$STATE/started"
   setsid nohup bash scripts/gpu/pipeline_bg.sh >"$STATE/bg.log" 2>&1 </dev/null &

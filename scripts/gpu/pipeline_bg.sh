@@ -73,6 +73,11 @@ train() {  # train RUN MINUTES CLI-WORDS...
 # give the base's fitted step count, so both see the same samples).
 bc_args=(${FS_BC_STEPS:+--set "steps=$FS_BC_STEPS"} ${FS_BC_BATCH:+--set "batch_size=$FS_BC_BATCH"})
 [ "${FS_BC_FIT:-0}" = 1 ] && bc_args+=(--fit-schedule)
+# FS_BC_FLAT=true|false sets both runs' optim.flat; auto takes pipeline.sh's bench verdict
+# (FS_TRAIN_BENCH=1), false without one.
+flat="${FS_BC_FLAT:-}"
+[ "$flat" = auto ] && flat=$(cat "$STATE/optim_flat" 2>/dev/null || echo false)
+[ -n "$flat" ] && bc_args+=(--set "optim.flat=$flat")
 workers=7
 [ "${FS_NO_VLASH:-0}" = 1 ] || [ "${FS_VLASH_ONLY:-0}" = 1 ] && workers=14
 if [ "${FS_VLASH_ONLY:-0}" = 1 ]; then

@@ -70,9 +70,10 @@ TEST_F(TrainTest, ResumeEqualsUninterruptedBitwise) {
   EXPECT_EQ(info.metadata.at("foresight.data_hash"), source_->Fingerprint());
 }
 
-TEST_F(TrainTest, FlatOptimizerResumesBitwise) {
-  // Module::load gives the parameters new storage: the flat optimizer must re-attach them.
-  ExpectResumeEqualsUninterrupted(Config({"steps=8", "checkpoint_every=3", "optim.flat=true"}), 5);
+// ResumeEqualsUninterruptedBitwise runs the default flat optimizer (Module::load gives the
+// parameters new storage, which it must re-attach); the per-tensor one resumes so too.
+TEST_F(TrainTest, PerTensorOptimizerResumesBitwise) {
+  ExpectResumeEqualsUninterrupted(Config({"steps=8", "checkpoint_every=3", "optim.flat=false"}), 5);
 }
 
 TEST_F(TrainTest, FlatAndPerTensorOptimizersTrainTheSameModel) {
@@ -251,6 +252,23 @@ TEST_F(TrainTest, CorrectionStagesTrainAndEvaluate) {
     EXPECT_NE(std::string(e.what()).find("correction.residual_mean: true"), std::string::npos)
         << e.what();
   }
+}
+
+// The delta export against export_base comes after all the training: a base that is not there
+// fails the run before it loads data or trains a step.
+TEST_F(TrainTest, AMissingExportBaseFailsBeforeTraining) {
+  Train(Config({"steps=2"}), *source_, Opts("bc"));
+  const std::string bc_dir = (dir_ / "bc/checkpoint").string();
+  const std::string moved = (dir_ / "moved").string();
+  try {
+    Train(Config({"mode=correction1", "steps=2", "init_from=" + bc_dir, "export_base=" + moved}),
+          *source_, Opts("s1"));
+    FAIL() << "a run with a missing export_base trained";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("export_base '" + moved + "'"), std::string::npos) << what;
+  }
+  EXPECT_FALSE(fs::exists(dir_ / "s1/log.csv"));
 }
 
 TEST_F(TrainTest, ResidualMeanIsAStage2Option) {
