@@ -48,7 +48,8 @@ if [ ! -f "$STATE/started" ]; then
   if [ "${FS_TRAIN_BENCH:-0}" = 1 ] && [ -x build-gpu/bench/micro/train_step_bench ]; then
     fs_train_step_bench "$OUT" 240
     # FS_BC_FLAT=auto trains with whichever optimizer the bench found faster at batch 256
-    # (flat only when it is at least 5% faster: the per-tensor loop trained every checkpoint).
+    # (flat only when it is at least 5% faster: the per-tensor loop trained every checkpoint
+    # before 2026-12-25; without FS_BC_FLAT the config's default, flat, applies).
     python3 - "$OUT/train_step_bench.json" >"$STATE/optim_flat" <<'PY' || echo false >"$STATE/optim_flat"
 import json, sys
 rate = {b["name"].split("/")[2]: b.get("samples_per_s", 0)
