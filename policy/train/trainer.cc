@@ -86,15 +86,20 @@ bool IsCorrection(TrainMode m) {
 
 bool StartsWith(const std::string& s, const std::string& p) { return s.rfind(p, 0) == 0; }
 
-// The checkpoints a run reads, checked before its demos load (minutes on a big set): the export
-// against export_base comes only at the end of the run, after all its training.
-void CheckCheckpointInputs(const TrainConfig& cfg) {
-  if (!cfg.init_from.empty()) ReadCheckpointInfo(cfg.init_from);
+// The delta export against export_base comes only at the end of the run, after all its
+// training, so a missing base is caught first.
+void CheckExportBase(const TrainConfig& cfg) {
   if (cfg.export_base.empty()) return;
   const std::string base = RepoPath(cfg.export_base) + "/model.safetensors";
   FS_CHECK(fs::exists(base), cfg.source, ": export_base '", cfg.export_base,
            "' holds no model.safetensors (looked for ", base,
            "); the run's delta export at its end reads it");
+}
+
+// The checkpoints a run reads, checked before its demos load (minutes on a big set).
+void CheckCheckpointInputs(const TrainConfig& cfg) {
+  if (!cfg.init_from.empty()) ReadCheckpointInfo(cfg.init_from);
+  CheckExportBase(cfg);
 }
 
 weights::DType ExportDType(const std::string& s) {
@@ -107,7 +112,7 @@ class Trainer {
  public:
   Trainer(const TrainConfig& cfg, const DemoSource& source, const RunOptions& opts)
       : cfg_(cfg), source_(source), opts_(opts), device_(PickDevice(cfg.device)) {
-    CheckCheckpointInputs(cfg_);
+    CheckExportBase(cfg_);  // init_from is read by BuildModels, before any training
     if (cfg_.torch_threads > 0) engine::SetCpuThreads(cfg_.torch_threads);
     out_dir_ = opts.out_dir.empty() ? RepoPath("results/train/" + cfg.run) : opts.out_dir;
     state_dir_ = opts.state_dir.empty() ? out_dir_ + "/state" : opts.state_dir;
