@@ -4,7 +4,7 @@ model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
 init_from: checkpoints/base_small
 export_base: ""
-steps: 7649
+steps: 9898
 batch_size: 256
 seed: 42
 workers: 14
@@ -39,6 +39,7 @@ optim:
   weight_decay: 1e-10
   grad_clip_norm: 1
   ema_decay: 0.999
+  flat: true
 vlash:
   max_offset: 10
 correction:

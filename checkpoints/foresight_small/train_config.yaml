@@ -2,8 +2,8 @@ run: correction2_small
 mode: correction2
 model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
-init_from: /tmp/runs/c1cand/checkpoint
-export_base: checkpoints/base_small
+init_from: /tmp/runs/c1flat/checkpoint
+export_base: /work/stash/base_cand
 steps: 30000
 batch_size: 128
 seed: 42
@@ -39,7 +39,7 @@ optim:
   weight_decay: 1e-10
   grad_clip_norm: 1
   ema_decay: 0.999
-  flat: false
+  flat: true
 vlash:
   max_offset: 10
 correction:

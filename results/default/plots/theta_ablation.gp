@@ -13,5 +13,5 @@ set yrange [0:100]
 plot '/work/main/out/default/plots/theta_ablation.dat' index 0 using 2:3 with linespoints lw 2 pt 7 title '+Sched Δ=5', 25 with lines dt 2 lw 2 title 'Ours w/o sched Δ=5'
 set ylabel 'control frequency (chunks / s)'
 set autoscale y
-plot '/work/main/out/default/plots/theta_ablation.dat' index 0 using 2:4 with linespoints lw 2 pt 7 title '+Sched Δ=5', 2.0042 with lines dt 2 lw 2 title 'Ours w/o sched Δ=5'
+plot '/work/main/out/default/plots/theta_ablation.dat' index 0 using 2:4 with linespoints lw 2 pt 7 title '+Sched Δ=5', 2 with lines dt 2 lw 2 title 'Ours w/o sched Δ=5'
 unset multiplot

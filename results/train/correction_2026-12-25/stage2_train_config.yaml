@@ -1,17 +1,17 @@
-run: bc_small
-mode: bc
+run: correction2_small
+mode: correction2
 model_config: configs/model/small.yaml
 tokenizer_config: configs/tokenizer/small.yaml
-init_from: checkpoints/base_small
-export_base: ""
-steps: 9898
-batch_size: 256
+init_from: /tmp/runs/c1flat/checkpoint
+export_base: /work/stash/base_cand
+steps: 30000
+batch_size: 128
 seed: 42
-workers: 14
+workers: 1
 prefetch_batches: 32
 torch_threads: 0
-device: auto
-bf16_autocast: true
+device: cpu
+bf16_autocast: false
 log_every: 50
 checkpoint_every: 1000
 export_dtype: f16
@@ -19,7 +19,7 @@ expert_only: false
 cache_prefix: false
 data:
   paths:
-    - /tmp/fsdata
+    - /tmp/dm
   max_tasks: 0
   max_episodes_per_task: 0
   held_out_episodes: 2
@@ -32,7 +32,7 @@ augment:
 optim:
   lr: 0.00029999999999999997
   min_lr_ratio: 0.10000000000000001
-  warmup_steps: 500
+  warmup_steps: 200
   beta1: 0.90000000000000002
   beta2: 0.94999999999999996
   eps: 1e-08
@@ -49,7 +49,7 @@ correction:
   confidence_loss: paper
   confidence_lambda: 0.10000000000000001
   cache_hidden: true
-  residual_mean: false
+  residual_mean: true
   delta_tokens: false
   future_state: false
   predicted_future: 0
