@@ -27,7 +27,8 @@ sync_latency_steps: [0]
 # as good as a one-step-ahead one. Recalibrate from that table when the module changes (kept
 # while the rule moves it by 0.1 or so): -1.0 since 2026-12-24 (error 0.93 on the module
 # retrained on the batch-256 base; 0.84 on the 2026-12-25 one, kept so that +sched's episodes
-# pair with the previous set's, and the ablation runs -0.5 too), -1.5 before (1.38 since 2026-12-23, 1.58 before that);
+# pair with the previous set's, and the ablation runs -0.5 too), -1.5 before (1.38 since
+# 2026-12-23, 1.58 before that);
 # at -0.5 (the value before 2026-12-15) the confidence almost never got above theta.
 theta: -1.0
 theta_ablation:
