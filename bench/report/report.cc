@@ -11,6 +11,7 @@
 #include "bench/records/gaps.h"
 #include "bench/records/table.h"
 #include "bench/records/wilson.h"
+#include "bench/report/goal_progress.h"
 #include "bench/report/plots.h"
 #include "bench/sweep/sweep_run.h"
 #include "core/error.h"
@@ -270,6 +271,10 @@ ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) 
   const GapOptions gap_options;
   const std::vector<Gap> gaps = PairedGaps(main, gap_options);
   if (!gaps.empty()) Write(dest + "/gaps.csv", RenderGapsCsv(gaps), out);
+  const std::vector<TaskFailures> stops = GoalProgress(all, /*per_method=*/false);
+  if (!stops.empty()) {
+    Write(dest + "/goal_progress.csv", RenderGoalProgressCsv(GoalProgress(all, true)), out);
+  }
 
   WritePlots(main, all, config, dest + "/plots", options, out);
 
@@ -313,7 +318,15 @@ ReportOutputs WriteReport(const std::string& dir, const ReportOptions& options) 
                "\n## Latency metrics (all records, theta ablation included)\n\n",
                "reaction = mean age of the observation behind each executed action; control "
                "freq = chunks landed per second of episode time.\n\n",
-               metrics, "\n## Plots\n\n");
+               metrics);
+  if (!stops.empty()) {
+    md +=
+        StrCat("\n## Where failed episodes stop (all records, every method pooled)\n\n",
+               "Per task, of its failed episodes: the share in which each goal atom held after the "
+               "last step / after any step. Per method: `goal_progress.csv`.\n\n",
+               RenderGoalProgressMarkdown(stops));
+  }
+  md += "\n## Plots\n\n";
   for (const auto& f : out.files) {
     if (fs::path(f).extension() == ".png") {
       md += StrCat("![", fs::path(f).stem().string(), "](plots/", fs::path(f).filename().string(),

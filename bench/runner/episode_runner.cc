@@ -37,6 +37,13 @@ std::string FailureReason(const sim::Episode& episode) {
   return "?";
 }
 
+void FillOutcome(const sim::Episode& episode, EpisodeRecord& rec) {
+  rec.success = episode.success();
+  rec.failure_reason = episode.done() ? FailureReason(episode) : "step_cap";
+  rec.goal_atoms_final = episode.goal_atoms();
+  rec.goal_atoms_ever = episode.goal_atoms_ever();
+}
+
 EpisodeRunner::EpisodeRunner(PolicySpec policy, RunnerOptions options)
     : EpisodeRunner(std::make_shared<PolicyPool>(std::move(policy), options.method_policies),
                     options) {}
@@ -114,8 +121,7 @@ EpisodeRecord EpisodeRunner::Run(const EpisodeSpec& spec) {
   const std::int64_t cap = options_.max_policy_steps > 0 ? options_.max_policy_steps : -1;
   const DriveResult drive = DriveEpisode(episode, *sched, render_images_, cap);
   FillFromStats(sched->stats(), options_.control_hz, rec);
-  rec.success = episode.success();
-  rec.failure_reason = episode.done() ? FailureReason(episode) : "step_cap";
+  FillOutcome(episode, rec);
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   ++counters_.episodes;
   counters_.steps += drive.steps;

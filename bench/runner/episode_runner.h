@@ -134,6 +134,10 @@ YAML::Node SchedulerConfigFor(const EpisodeSpec& spec);
 // "timeout", "physics: <reason>", or "" on success.
 std::string FailureReason(const sim::Episode& episode);
 
+// The outcome fields of `rec` from a driven episode: success, failure_reason ("step_cap" when
+// the episode is still running) and the goal atoms.
+void FillOutcome(const sim::Episode& episode, EpisodeRecord& rec);
+
 }  // namespace foresight
 
 #endif  // FORESIGHT_BENCH_RUNNER_EPISODE_RUNNER_H_

@@ -346,8 +346,7 @@ RealtimeResult RunRealtimeEpisode(EpisodeRunner& runner, const EpisodeSpec& spec
   }
   EpisodeRecord& rec = result.record;
   FillFromStats(TruncateStats(sched->stats(), executed_virtual), runner.options().control_hz, rec);
-  rec.success = episode.success();
-  rec.failure_reason = episode.done() ? FailureReason(episode) : "step_cap";
+  FillOutcome(episode, rec);
   st.wall_s = std::chrono::duration<double>(Clock::now() - wall0).count();
   rec.wall_time_s = st.wall_s;
   return result;

@@ -55,6 +55,12 @@ bool SameOutcome(const EpisodeRecord& a, const EpisodeRecord& b) {
   nlohmann::json ja = ToJson(a), jb = ToJson(b);
   ja.erase("wall_time_s");
   jb.erase("wall_time_s");
+  if (a.goal_atoms_ever.empty() || b.goal_atoms_ever.empty()) {  // one from an older build
+    for (auto* j : {&ja, &jb}) {
+      j->erase("goal_atoms_final");
+      j->erase("goal_atoms_ever");
+    }
+  }
   return ja == jb;
 }
 

@@ -33,6 +33,8 @@ EpisodeStatus Episode::Reset() {
   total_steps_ = 0;
   status_ = EpisodeStatus::kRunning;
   failure_reason_.clear();
+  goal_atoms_.clear();
+  goal_atoms_ever_.clear();
   if (env_.failed()) {
     status_ = EpisodeStatus::kFailed;
     failure_reason_ = env_.failure_reason();
@@ -60,7 +62,17 @@ EpisodeStatus Episode::Step(const Action& action) {
   if (!r.ok) {
     status_ = EpisodeStatus::kFailed;
     failure_reason_ = r.failure_reason;
-  } else if (scene_->GoalHolds(env_.data())) {
+    return status_;
+  }
+  // Every atom, not the conjunction's short cut: the record keeps how far a failure got.
+  goal_atoms_ = scene_->goal().AtomValues(scene_->model()->raw(), env_.data());
+  if (goal_atoms_ever_.empty()) goal_atoms_ever_.assign(goal_atoms_.size(), false);
+  bool all = true;
+  for (size_t i = 0; i < goal_atoms_.size(); ++i) {
+    if (goal_atoms_[i]) goal_atoms_ever_[i] = true;
+    all = all && goal_atoms_[i];
+  }
+  if (all) {
     status_ = EpisodeStatus::kSuccess;
   } else if (total_steps_ >= step_limit()) {
     status_ = EpisodeStatus::kTimeout;

@@ -12,6 +12,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/types.h"
 #include "sim/env.h"
@@ -53,6 +54,10 @@ class Episode {
   // The step limit on total_steps(): max_steps + num_wait_steps.
   int step_limit() const { return scene_->task().max_steps + options_.num_wait_steps; }
   const std::string& failure_reason() const { return failure_reason_; }
+  // Each goal atom's value after the last policy step, and whether it held after any policy
+  // step since Reset (both empty before the first): how far a failed episode got, atom by atom.
+  const std::vector<bool>& goal_atoms() const { return goal_atoms_; }
+  const std::vector<bool>& goal_atoms_ever() const { return goal_atoms_ever_; }
 
   Observation Observe(bool render_images) { return env_.Observe(render_images); }
   const Env& env() const { return env_; }
@@ -68,6 +73,8 @@ class Episode {
   EpisodeStatus status_ = EpisodeStatus::kRunning;
   int total_steps_ = 0;
   std::string failure_reason_;
+  std::vector<bool> goal_atoms_;
+  std::vector<bool> goal_atoms_ever_;
 };
 
 }  // namespace foresight::sim

@@ -37,7 +37,10 @@ TEST(EpisodeRecord, JsonRoundTripKeepsEveryField) {
   r.step_confidence = {-0.1, -0.25};
   r.vlm_call_steps = {0, 12};
   r.wall_time_s = 1.25;
+  r.goal_atoms_final = {true, false};
+  r.goal_atoms_ever = {true, true};
   const EpisodeRecord back = EpisodeRecordFromJson(ToJson(r), "t");
+  EXPECT_EQ(back.goal_atoms_ever, r.goal_atoms_ever);
   EXPECT_EQ(ToJson(back), ToJson(r));
   EXPECT_EQ(EpisodeKey(back), EpisodeKey(r));
   EXPECT_EQ(*back.theta, -0.5);
@@ -47,6 +50,14 @@ TEST(EpisodeRecord, JsonRoundTripKeepsEveryField) {
   EXPECT_THROW(EpisodeRecordFromJson(bad, "t"), Error);
   bad.erase("steps");
   EXPECT_THROW(EpisodeRecordFromJson(bad, "t"), Error);
+  // Records from before goal atoms were kept still read; mismatched atom lists do not.
+  nlohmann::json old = ToJson(r);
+  old.erase("goal_atoms_final");
+  old.erase("goal_atoms_ever");
+  EXPECT_TRUE(EpisodeRecordFromJson(old, "t").goal_atoms_ever.empty());
+  nlohmann::json uneven = ToJson(r);
+  uneven["goal_atoms_final"] = {true};
+  EXPECT_THROW(EpisodeRecordFromJson(uneven, "t"), Error);
 }
 
 TEST(EpisodeRecord, FillFromStatsDerivesMsAndHz) {

@@ -87,6 +87,24 @@ TEST(EpisodeTest, StartsOpenDrawerAndStoveOnFromTheirInitAtoms) {
   }
 }
 
+TEST(EpisodeTest, KeepsEachGoalAtomAtTheEndAndWhetherItEverHeld) {
+  Loaded l = Load("libero_10/8");  // both moka pots on the stove, stove on (it starts on)
+  Episode ep(l.scene, l.init);
+  ep.Reset();
+  EXPECT_TRUE(ep.goal_atoms().empty());  // settle steps do not count
+  ASSERT_EQ(ep.Step(kWaitAction), EpisodeStatus::kRunning);
+  EXPECT_EQ(ep.goal_atoms(), (std::vector<bool>{false, false, true}));
+  EXPECT_EQ(ep.goal_atoms_ever(), (std::vector<bool>{false, false, true}));
+  const mjModel* m = l.scene->model()->raw();
+  const int knob = m->jnt_qposadr[l.scene->model()->RequireId(mjOBJ_JOINT, "flat_stove_1/knob")];
+  ep.mutable_env().mutable_data()->qpos[knob] = 0.0;  // turn the stove off by hand
+  ASSERT_EQ(ep.Step(kWaitAction), EpisodeStatus::kRunning);
+  EXPECT_EQ(ep.goal_atoms(), (std::vector<bool>{false, false, false}));
+  EXPECT_EQ(ep.goal_atoms_ever(), (std::vector<bool>{false, false, true}));
+  ep.Reset();
+  EXPECT_TRUE(ep.goal_atoms_ever().empty());
+}
+
 TEST(EpisodeTest, RejectsAStateOfAnotherScene) {
   Loaded a = Load("libero_goal/7");
   InitState other = LoadEvalInitStates(FindTask("libero_goal/7")).at(1);
