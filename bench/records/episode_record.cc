@@ -64,7 +64,7 @@ nlohmann::json ToJson(const EpisodeRecord& r) {
   j["failure_reason"] = r.failure_reason;
   j["wall_time_s"] = Num(r.wall_time_s);
   j["goal_atoms_final"] = r.goal_atoms_final;
-  j["goal_atoms_ever"] = r.goal_atoms_ever;
+  j["goal_atoms_first_step"] = r.goal_atoms_first_step;
   j["vlm_calls"] = r.vlm_calls;
   j["expert_calls"] = r.expert_calls;
   j["correction_calls"] = r.correction_calls;
@@ -131,10 +131,12 @@ EpisodeRecord EpisodeRecordFromJson(const nlohmann::json& j, const std::string& 
   Read(j, "wall_time_s", where, r.wall_time_s);
   // Optional: records written before 2026-12-25 have no goal atoms.
   if (j.contains("goal_atoms_final")) Read(j, "goal_atoms_final", where, r.goal_atoms_final);
-  if (j.contains("goal_atoms_ever")) Read(j, "goal_atoms_ever", where, r.goal_atoms_ever);
-  FS_CHECK(r.goal_atoms_final.size() == r.goal_atoms_ever.size(), where,
-           ": fields 'goal_atoms_final' and 'goal_atoms_ever' differ in length (",
-           r.goal_atoms_final.size(), " and ", r.goal_atoms_ever.size(), ")");
+  if (j.contains("goal_atoms_first_step")) {
+    Read(j, "goal_atoms_first_step", where, r.goal_atoms_first_step);
+  }
+  FS_CHECK(r.goal_atoms_final.size() == r.goal_atoms_first_step.size(), where,
+           ": fields 'goal_atoms_final' and 'goal_atoms_first_step' differ in length (",
+           r.goal_atoms_final.size(), " and ", r.goal_atoms_first_step.size(), ")");
   Read(j, "vlm_calls", where, r.vlm_calls);
   Read(j, "expert_calls", where, r.expert_calls);
   Read(j, "correction_calls", where, r.correction_calls);

@@ -28,10 +28,10 @@ struct EpisodeRecord {
   std::string failure_reason;  // empty on success (e.g. "timeout", "error: ...")
   double wall_time_s = 0.0;    // wall-clock time of the episode
   // The task's goal atoms in its file's order (sim::TaskSpec::goal): each one's value after the
-  // last step, and whether it held after any step. Empty in records written before 2026-12-25
-  // and when the physics failed before the first step.
+  // last step, and the step (1-based, of `steps`) after which it first held, -1 if never. Empty
+  // in records written before 2026-12-25 and when the physics failed before the first step.
   std::vector<bool> goal_atoms_final;
-  std::vector<bool> goal_atoms_ever;
+  std::vector<int> goal_atoms_first_step;
   // scheduler stats
   int vlm_calls = 0;
   int expert_calls = 0;

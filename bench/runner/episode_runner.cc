@@ -41,7 +41,7 @@ void FillOutcome(const sim::Episode& episode, EpisodeRecord& rec) {
   rec.success = episode.success();
   rec.failure_reason = episode.done() ? FailureReason(episode) : "step_cap";
   rec.goal_atoms_final = episode.goal_atoms();
-  rec.goal_atoms_ever = episode.goal_atoms_ever();
+  rec.goal_atoms_first_step = episode.goal_atoms_first_step();
 }
 
 EpisodeRunner::EpisodeRunner(PolicySpec policy, RunnerOptions options)

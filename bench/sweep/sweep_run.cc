@@ -55,10 +55,10 @@ bool SameOutcome(const EpisodeRecord& a, const EpisodeRecord& b) {
   nlohmann::json ja = ToJson(a), jb = ToJson(b);
   ja.erase("wall_time_s");
   jb.erase("wall_time_s");
-  if (a.goal_atoms_ever.empty() || b.goal_atoms_ever.empty()) {  // one from an older build
+  if (a.goal_atoms_final.empty() || b.goal_atoms_final.empty()) {  // one from an older build
     for (auto* j : {&ja, &jb}) {
       j->erase("goal_atoms_final");
-      j->erase("goal_atoms_ever");
+      j->erase("goal_atoms_first_step");
     }
   }
   return ja == jb;

@@ -34,7 +34,7 @@ EpisodeStatus Episode::Reset() {
   status_ = EpisodeStatus::kRunning;
   failure_reason_.clear();
   goal_atoms_.clear();
-  goal_atoms_ever_.clear();
+  goal_atoms_first_step_.clear();
   if (env_.failed()) {
     status_ = EpisodeStatus::kFailed;
     failure_reason_ = env_.failure_reason();
@@ -66,10 +66,10 @@ EpisodeStatus Episode::Step(const Action& action) {
   }
   // Every atom, not the conjunction's short cut: the record keeps how far a failure got.
   goal_atoms_ = scene_->goal().AtomValues(scene_->model()->raw(), env_.data());
-  if (goal_atoms_ever_.empty()) goal_atoms_ever_.assign(goal_atoms_.size(), false);
+  if (goal_atoms_first_step_.empty()) goal_atoms_first_step_.assign(goal_atoms_.size(), -1);
   bool all = true;
   for (size_t i = 0; i < goal_atoms_.size(); ++i) {
-    if (goal_atoms_[i]) goal_atoms_ever_[i] = true;
+    if (goal_atoms_[i] && goal_atoms_first_step_[i] < 0) goal_atoms_first_step_[i] = policy_steps();
     all = all && goal_atoms_[i];
   }
   if (all) {

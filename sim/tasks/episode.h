@@ -54,10 +54,11 @@ class Episode {
   // The step limit on total_steps(): max_steps + num_wait_steps.
   int step_limit() const { return scene_->task().max_steps + options_.num_wait_steps; }
   const std::string& failure_reason() const { return failure_reason_; }
-  // Each goal atom's value after the last policy step, and whether it held after any policy
-  // step since Reset (both empty before the first): how far a failed episode got, atom by atom.
+  // Each goal atom's value after the last policy step, and the policy step (1 = the first
+  // after the settle steps) after which it first held, -1 if never (both empty before the first
+  // step): how far a failed episode got, atom by atom, and when.
   const std::vector<bool>& goal_atoms() const { return goal_atoms_; }
-  const std::vector<bool>& goal_atoms_ever() const { return goal_atoms_ever_; }
+  const std::vector<int>& goal_atoms_first_step() const { return goal_atoms_first_step_; }
 
   Observation Observe(bool render_images) { return env_.Observe(render_images); }
   const Env& env() const { return env_; }
@@ -74,7 +75,7 @@ class Episode {
   int total_steps_ = 0;
   std::string failure_reason_;
   std::vector<bool> goal_atoms_;
-  std::vector<bool> goal_atoms_ever_;
+  std::vector<int> goal_atoms_first_step_;
 };
 
 }  // namespace foresight::sim

@@ -38,9 +38,9 @@ TEST(EpisodeRecord, JsonRoundTripKeepsEveryField) {
   r.vlm_call_steps = {0, 12};
   r.wall_time_s = 1.25;
   r.goal_atoms_final = {true, false};
-  r.goal_atoms_ever = {true, true};
+  r.goal_atoms_first_step = {12, 40};
   const EpisodeRecord back = EpisodeRecordFromJson(ToJson(r), "t");
-  EXPECT_EQ(back.goal_atoms_ever, r.goal_atoms_ever);
+  EXPECT_EQ(back.goal_atoms_first_step, r.goal_atoms_first_step);
   EXPECT_EQ(ToJson(back), ToJson(r));
   EXPECT_EQ(EpisodeKey(back), EpisodeKey(r));
   EXPECT_EQ(*back.theta, -0.5);
@@ -53,8 +53,8 @@ TEST(EpisodeRecord, JsonRoundTripKeepsEveryField) {
   // Records from before goal atoms were kept still read; mismatched atom lists do not.
   nlohmann::json old = ToJson(r);
   old.erase("goal_atoms_final");
-  old.erase("goal_atoms_ever");
-  EXPECT_TRUE(EpisodeRecordFromJson(old, "t").goal_atoms_ever.empty());
+  old.erase("goal_atoms_first_step");
+  EXPECT_TRUE(EpisodeRecordFromJson(old, "t").goal_atoms_first_step.empty());
   nlohmann::json uneven = ToJson(r);
   uneven["goal_atoms_final"] = {true};
   EXPECT_THROW(EpisodeRecordFromJson(uneven, "t"), Error);

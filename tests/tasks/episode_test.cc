@@ -94,15 +94,18 @@ TEST(EpisodeTest, KeepsEachGoalAtomAtTheEndAndWhetherItEverHeld) {
   EXPECT_TRUE(ep.goal_atoms().empty());  // settle steps do not count
   ASSERT_EQ(ep.Step(kWaitAction), EpisodeStatus::kRunning);
   EXPECT_EQ(ep.goal_atoms(), (std::vector<bool>{false, false, true}));
-  EXPECT_EQ(ep.goal_atoms_ever(), (std::vector<bool>{false, false, true}));
+  EXPECT_EQ(ep.goal_atoms_first_step(), (std::vector<int>{-1, -1, 1}));
   const mjModel* m = l.scene->model()->raw();
   const int knob = m->jnt_qposadr[l.scene->model()->RequireId(mjOBJ_JOINT, "flat_stove_1/knob")];
   ep.mutable_env().mutable_data()->qpos[knob] = 0.0;  // turn the stove off by hand
   ASSERT_EQ(ep.Step(kWaitAction), EpisodeStatus::kRunning);
   EXPECT_EQ(ep.goal_atoms(), (std::vector<bool>{false, false, false}));
-  EXPECT_EQ(ep.goal_atoms_ever(), (std::vector<bool>{false, false, true}));
+  EXPECT_EQ(ep.goal_atoms_first_step(), (std::vector<int>{-1, -1, 1}));  // it did hold once
+  ep.mutable_env().mutable_data()->qpos[knob] = 1.0;  // on again: the first step stays 1
+  ASSERT_EQ(ep.Step(kWaitAction), EpisodeStatus::kRunning);
+  EXPECT_EQ(ep.goal_atoms_first_step(), (std::vector<int>{-1, -1, 1}));
   ep.Reset();
-  EXPECT_TRUE(ep.goal_atoms_ever().empty());
+  EXPECT_TRUE(ep.goal_atoms_first_step().empty());
 }
 
 TEST(EpisodeTest, RejectsAStateOfAnotherScene) {

@@ -1,9 +1,9 @@
 # Resolved sweep config (every default explicit); rerun with
-#   foresight eval --config /tmp/c3_diag/config.resolved.yaml
+#   foresight eval --config /tmp/c3_diag2/config.resolved.yaml
 # source config: /work/main/configs/sweeps/base_sync.yaml
-# git revision: 871176406e16-dirty
+# git revision: 2212f7241b6c-dirty
 # machine: vm, 2 cores, Linux 7.3.0-fc-v793 x86_64, OpenBLAS Haswell
-# started: 2026-12-25T06:30:17Z
+# started: 2026-12-25T06:47:48Z
 name: base_sync
 seed: 0
 control_hz: 20
@@ -12,7 +12,7 @@ batch: 4
 policy:
   name: pi05
   config:
-    checkpoint: /work/stash/base_c3
+    checkpoint: results/train/bc_80_2026-12-25/checkpoint
 suites: [libero_goal, libero_10]
 tasks: all
 init_states: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19]
