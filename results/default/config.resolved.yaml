@@ -1,9 +1,9 @@
 # Resolved sweep config (every default explicit); rerun with
-#   foresight eval --config /work/main/out/default/config.resolved.yaml
-# source config: /work/main/configs/sweeps/default.yaml
-# git revision: 90b5742b4e2d-dirty
+#   foresight eval --config /tmp/ci_clone/out/default/config.resolved.yaml
+# source config: /tmp/ci_clone/configs/sweeps/default.yaml
+# git revision: cf60e4471fd7
 # machine: vm, 2 cores, Linux 7.3.0-fc-v793 x86_64, OpenBLAS Haswell
-# started: 2026-12-25T03:36:21Z
+# started: 2026-12-25T07:42:27Z
 name: default
 seed: 0
 control_hz: 20
