@@ -29,7 +29,8 @@ struct EpisodeRecord {
   double wall_time_s = 0.0;    // wall-clock time of the episode
   // The task's goal atoms in its file's order (sim::TaskSpec::goal): each one's value after the
   // last step, and the step (1-based, of `steps`) after which it first held, -1 if never. Empty
-  // in records written before 2026-12-25 and when the physics failed before the first step.
+  // in records written before git cf60e44 (2026-12-25) and when the physics failed before the
+  // first step.
   std::vector<bool> goal_atoms_final;
   std::vector<int> goal_atoms_first_step;
   // scheduler stats

@@ -71,7 +71,10 @@ train() {  # train RUN MINUTES CLI-WORDS...
 # FS_VLASH_ONLY=1 trains VLASH alone (14 workers) and stops: VLASH catching up with a base that
 # was trained on its own, on the same recipe (FS_BC_STEPS, FS_BC_BATCH; leave FS_BC_FIT off and
 # give the base's fitted step count, so both see the same samples).
+# FS_BC_SET: more KEY=VALUE overrides for both runs, space-separated (e.g. "optim.lr=6e-4
+# prefetch_batches=8" for batch 1024, whose float batches are 400 MB each).
 bc_args=(${FS_BC_STEPS:+--set "steps=$FS_BC_STEPS"} ${FS_BC_BATCH:+--set "batch_size=$FS_BC_BATCH"})
+for kv in ${FS_BC_SET:-}; do bc_args+=(--set "$kv"); done
 [ "${FS_BC_FIT:-0}" = 1 ] && bc_args+=(--fit-schedule)
 # FS_BC_FLAT=true|false sets both runs' optim.flat; auto takes pipeline.sh's bench verdict
 # (FS_TRAIN_BENCH=1), false without one.

@@ -56,7 +56,8 @@ class Episode {
   const std::string& failure_reason() const { return failure_reason_; }
   // Each goal atom's value after the last policy step, and the policy step (1 = the first
   // after the settle steps) after which it first held, -1 if never (both empty before the first
-  // step): how far a failed episode got, atom by atom, and when.
+  // step): how far a failed episode got, atom by atom, and when. A step whose physics fails
+  // leaves them as the last good step set them.
   const std::vector<bool>& goal_atoms() const { return goal_atoms_; }
   const std::vector<int>& goal_atoms_first_step() const { return goal_atoms_first_step_; }
 

@@ -87,7 +87,7 @@ TEST(EpisodeTest, StartsOpenDrawerAndStoveOnFromTheirInitAtoms) {
   }
 }
 
-TEST(EpisodeTest, KeepsEachGoalAtomAtTheEndAndWhetherItEverHeld) {
+TEST(EpisodeTest, KeepsEachGoalAtomAtTheEndAndTheStepItFirstHeld) {
   Loaded l = Load("libero_10/8");  // both moka pots on the stove, stove on (it starts on)
   Episode ep(l.scene, l.init);
   ep.Reset();
