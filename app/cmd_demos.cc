@@ -41,6 +41,14 @@ void AddDemosCommand(CLI::App& root) {
                   "first training init state to try (e.g. 100 for held-out demos that no "
                   "training set of up to 100 attempts per task contains; use its own --out)")
       ->capture_default_str();
+  cmd->add_option("--action-noise", opts->action_noise,
+                  "DART-style noise: std of Gaussian noise added to the executed arm actions "
+                  "(action units; the recorded actions stay the expert's); 0 = clean demos. "
+                  "Noisy demos keep the clean file names: give them their own --out")
+      ->capture_default_str();
+  cmd->add_option("--noise-hold", opts->noise_hold_steps,
+                  "steps each noise draw is held (one action chunk)")
+      ->capture_default_str();
   cmd->add_flag("!--no-partial", opts->keep_partial,
                 "write no file for a task that ends short of --per-task demos");
   cmd->callback([=] {

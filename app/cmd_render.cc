@@ -1,10 +1,14 @@
-// `foresight render`: videos of rollouts and a contact sheet of every task.
+// `foresight render`: videos and filmstrips of rollouts, and a contact sheet of every task.
 //
 //   foresight render --suite S --task N [--init I] [--actions FILE.npy|FILE.csv]
-//                    [--out FILE.mp4] [--size PX]
-//       MP4 (ffmpeg via a pipe) of the expert's rollout, or of the given N x 7 actions, from
-//       stored eval init state I: agentview and eye-in-hand side by side, with the instruction
-//       and the step counter drawn in a built-in 5x7 bitmap font.
+//                    [--out FILE.mp4|FILE.png] [--size PX] [--every K]
+//       the expert's rollout, or the given N x 7 actions, from stored eval init state I:
+//       agentview and eye-in-hand side by side, with the instruction and the step counter drawn
+//       in a built-in 5x7 bitmap font; .mp4 through ffmpeg, .png a filmstrip of every K-th step.
+//   foresight render --sweep CONFIG --task N [--init I] [--method M] [--delta D] [--theta T]
+//                    [--set key=value] [--out FILE.mp4|FILE.png] [--every K]
+//       one episode of a sweep exactly as `foresight eval` runs it (the same record), with the
+//       goal atoms' values at every step: to watch where a failure stops.
 //   foresight render --contact-sheet [--out results/suites/contact_sheet.png] [--size PX]
 //       a PNG grid of every task's first frame (agentview after the settle steps, init 0).
 #include <cstdint>
@@ -13,14 +17,18 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "app/command.h"
+#include "bench/runner/episode_runner.h"
+#include "bench/sweep/sweep_config.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "sim/demos/bitmap_font.h"
+#include "sim/demos/frame_sink.h"
 #include "sim/expert/expert.h"
 #include "sim/tasks/episode.h"
 #include "sim/tasks/init_generation.h"
@@ -113,32 +121,8 @@ std::vector<sim::InitState> EvalStatesOrGenerate(const TaskSpec& t, int upto) {
   return s;
 }
 
-// Frame: a label band on top, then agentview | eye-in-hand.
-ImageU8 Compose(const Observation& obs, const std::string& line1, const std::string& line2) {
-  const ImageU8 pair = HStack({&obs.agentview, &obs.wrist});
-  const int scale = pair.width >= 400 ? 2 : 1;
-  const int band = (sim::kGlyphH + 3) * 2 * scale + 4;
-  ImageU8 f;
-  f.width = pair.width;
-  f.height = pair.height + band;
-  f.channels = 3;
-  f.pixels.assign(static_cast<size_t>(f.width) * f.height * 3, 20);
-  for (int y = 0; y < pair.height; ++y) {
-    std::memcpy(f.Row(y + band), pair.Row(y), static_cast<size_t>(pair.width) * 3);
-  }
-  // Long instructions are cut to fit the width.
-  auto fit = [&](std::string s) {
-    const int max_chars = (f.width - 4) / ((sim::kGlyphW + 1) * scale);
-    if (static_cast<int>(s.size()) > max_chars) s = s.substr(0, std::max(0, max_chars - 2)) + "..";
-    return s;
-  };
-  sim::DrawText(f, 2, 2, fit(line1), {255, 255, 255}, scale);
-  sim::DrawText(f, 2, 2 + (sim::kGlyphH + 3) * scale, fit(line2), {255, 210, 80}, scale);
-  return f;
-}
-
 void RenderVideo(const std::string& key, int init, const std::string& actions_path,
-                 const std::string& out, int size) {
+                 const std::string& out, int size, int every) {
   const TaskSpec& t = sim::FindTask(key);
   const auto states = EvalStatesOrGenerate(t, init);
   FS_CHECK(init >= 0 && init < static_cast<int>(states.size()), "--init ", init, " out of range (",
@@ -152,36 +136,15 @@ void RenderVideo(const std::string& key, int init, const std::string& actions_pa
   episode.Reset();
   sim::ScriptedExpert expert(scene);
   expert.Reset(episode.env().data());
-  const auto parent = std::filesystem::path(out).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent);
-  FILE* pipe = nullptr;
-  int w = 0, h = 0, frames = 0;
-  auto emit = [&](const ImageU8& f) {
-    if (!pipe) {
-      w = f.width;
-      h = f.height;
-      char cmd[1024];
-      std::snprintf(cmd, sizeof(cmd),
-                    "ffmpeg -y -loglevel error -f rawvideo -pix_fmt rgb24 -s %dx%d -r 20 -i - "
-                    "-vf 'pad=ceil(iw/2)*2:ceil(ih/2)*2' -c:v libx264 -pix_fmt yuv420p -crf 23 "
-                    "'%s'",
-                    w, h, out.c_str());
-      pipe = popen(cmd, "w");
-      FS_CHECK(pipe, "cannot start ffmpeg (is it installed?)");
-    }
-    FS_CHECK(std::fwrite(f.pixels.data(), 1, f.pixels.size(), pipe) == f.pixels.size(),
-             "ffmpeg pipe closed early");
-    ++frames;
-  };
+  sim::FrameSink sink(out, every);
   size_t k = 0;
   std::string source = given.empty() ? "expert" : actions_path;
   while (!episode.done()) {
     const Observation obs = episode.Observe(true);
-    char line2[160];
-    std::snprintf(line2, sizeof(line2), "%s  init %d  step %d/%d  %s", t.id.c_str(), init,
-                  episode.policy_steps(), t.max_steps,
-                  given.empty() ? expert.phase().c_str() : "actions file");
-    emit(Compose(obs, t.instruction, line2));
+    sink.Add(sim::ComposeFrame(
+        obs, t.instruction,
+        StrCat(t.id, "  init ", init, "  step ", episode.policy_steps(), "/", t.max_steps, "  ",
+               given.empty() ? expert.phase() : "actions file")));
     Action a;
     if (given.empty()) {
       a = expert.Act(episode.env().data());
@@ -191,15 +154,70 @@ void RenderVideo(const std::string& key, int init, const std::string& actions_pa
     }
     episode.Step(a);
   }
-  const Observation obs = episode.Observe(true);
-  char line2[160];
-  std::snprintf(line2, sizeof(line2), "%s  init %d  step %d/%d  %s", t.id.c_str(), init,
-                episode.policy_steps(), t.max_steps, sim::EpisodeStatusName(episode.status()));
-  const ImageU8 last = Compose(obs, t.instruction, line2);
-  for (int i = 0; i < 20; ++i) emit(last);  // hold the final frame for 1 s
-  FS_CHECK(pclose(pipe) == 0, "ffmpeg failed writing ", out);
-  std::printf("%s: %d frames (%dx%d), %s after %d policy steps (%s)\n", out.c_str(), frames, w, h,
+  const ImageU8 last =
+      sim::ComposeFrame(episode.Observe(true), t.instruction,
+                        StrCat(t.id, "  init ", init, "  step ", episode.policy_steps(), "/",
+                               t.max_steps, "  ", sim::EpisodeStatusName(episode.status())));
+  for (int i = 0; i < (sink.video() ? 20 : 1); ++i) sink.Add(last);  // a video holds it 1 s
+  const int frames = sink.Finish();
+  std::printf("%s: %d frames, %s after %d policy steps (%s)\n", out.c_str(), frames,
               sim::EpisodeStatusName(episode.status()), episode.policy_steps(), source.c_str());
+}
+
+// "1 0 1": each goal atom's value now.
+std::string AtomsText(const sim::Episode& episode) {
+  std::string s;
+  for (bool b : episode.goal_atoms()) s += s.empty() ? (b ? "1" : "0") : (b ? " 1" : " 0");
+  return s.empty() ? "-" : s;
+}
+
+// One episode of a sweep as `foresight eval` runs it (the sweep's policy, scheduler section,
+// latency and seed), each policy step drawn as the policy sees it.
+void RenderSweepEpisode(const std::string& sweep_path, const std::vector<std::string>& sets,
+                        const std::string& key, int init, const std::string& method, int delta,
+                        std::optional<double> theta, const std::string& out, int every) {
+  const SweepConfig config = LoadSweepConfig(sweep_path, sets);
+  const TaskSpec& t = sim::FindTask(key);
+  const std::vector<SweepPoint> points = ExpandSweep(config);
+  const SweepPoint* point = nullptr;
+  std::string seen;
+  for (const auto& p : points) {
+    if (p.spec.task_id != t.id || p.spec.init_index != init || p.spec.method != method) continue;
+    seen += StrCat(seen.empty() ? "" : ", ", p.spec.latency.latency_steps,
+                   p.spec.theta ? StrCat(" (theta ", *p.spec.theta, ")") : "");
+    const bool delta_ok = delta < 0 || p.spec.latency.latency_steps == delta;
+    const bool theta_ok = !theta || (p.spec.theta && *p.spec.theta == *theta);
+    if (point == nullptr && delta_ok && theta_ok) point = &p;
+  }
+  FS_CHECK(point != nullptr, sweep_path, ": no point of task ", t.id, ", init ", init, ", method ",
+           method, delta >= 0 ? StrCat(", delta ", delta) : "",
+           theta ? StrCat(", theta ", *theta) : "",
+           seen.empty() ? std::string(" (none of that task, init and method)")
+                        : StrCat(" (its deltas: ", seen, ")"));
+  RunnerOptions ropt;
+  ropt.control_hz = config.control_hz;
+  ropt.max_policy_steps = config.max_policy_steps;
+  ropt.method_policies = config.method_policies;
+  ropt.force_render = true;
+  EpisodeRunner runner(config.policy, ropt);
+  sim::Episode& episode = runner.StartFor(t, init);
+  sim::FrameSink sink(out, every);
+  const std::string what = StrCat(method, " D=", point->spec.latency.latency_steps,
+                                  point->spec.theta ? StrCat(" th=", *point->spec.theta) : "");
+  const EpisodeRecord rec = runner.Run(point->spec, [&](std::int64_t, double, bool) {
+    sink.Add(sim::ComposeFrame(episode.Observe(true), t.instruction,
+                               StrCat("init ", init, " ", what, " step ", episode.policy_steps(),
+                                      "/", t.max_steps, " atoms ", AtomsText(episode))));
+    return true;
+  });
+  const int frames = sink.Finish();
+  std::string first;
+  for (int s : rec.goal_atoms_first_step) first += StrCat(first.empty() ? "" : " ", s);
+  std::printf(
+      "%s: %d frames; %s, init %d, %s: %s after %d steps (%s), goal atoms first held at "
+      "steps [%s]\n",
+      out.c_str(), frames, t.id.c_str(), init, what.c_str(), rec.success ? "success" : "failure",
+      rec.steps, rec.failure_reason.empty() ? "-" : rec.failure_reason.c_str(), first.c_str());
 }
 
 void RenderContactSheet(const std::string& out, int size) {
@@ -242,34 +260,58 @@ void RenderContactSheet(const std::string& out, int size) {
 }
 
 void AddRenderCommand(CLI::App& root) {
-  auto suite = std::make_shared<std::string>();
-  auto task = std::make_shared<std::string>();
-  auto init = std::make_shared<int>(0);
-  auto actions = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>();
-  auto size = std::make_shared<int>(0);
-  auto sheet = std::make_shared<bool>(false);
+  struct Args {
+    std::string suite, task, actions, out, sweep, method = "sync";
+    std::vector<std::string> sets;
+    int init = 0, size = 0, every = 20, delta = -1;
+    std::optional<double> theta;
+    bool sheet = false;
+  };
+  auto a = std::make_shared<Args>();
   CLI::App* cmd = root.add_subcommand(
-      "render", "MP4 of a rollout (expert or action file), or the contact sheet of all tasks");
-  cmd->add_option("--suite", *suite, "suite of --task");
-  cmd->add_option("--task", *task, "task index within --suite (or <suite>/<index>)");
-  cmd->add_option("--init", *init, "stored eval init state")->capture_default_str();
-  cmd->add_option("--actions", *actions, "N x 7 actions (.npy or .csv) instead of the expert");
-  cmd->add_option("--out", *out,
-                  "output file (default render.mp4 / "
-                  "results/suites/contact_sheet.png)");
-  cmd->add_option("--size", *size, "camera image size, px (video 224, contact sheet 160)");
-  cmd->add_flag("--contact-sheet", *sheet, "render the contact sheet of all tasks");
-  cmd->callback([=] {
-    if (*sheet) {
-      RenderContactSheet(out->empty() ? "results/suites/contact_sheet.png" : *out,
-                         *size > 0 ? *size : 160);
+      "render",
+      "MP4 or PNG filmstrip of a rollout (expert, action file, or a sweep's policy episode), or "
+      "the contact sheet of all tasks");
+  cmd->add_option("--suite", a->suite, "suite of --task");
+  cmd->add_option("--task", a->task, "task index within --suite (or <suite>/<index>)");
+  cmd->add_option("--init", a->init, "stored eval init state")->capture_default_str();
+  cmd->add_option("--actions", a->actions, "N x 7 actions (.npy or .csv) instead of the expert");
+  cmd->add_option("--sweep", a->sweep,
+                  "a sweep config: render its episode of --task, --init, --method, --delta as "
+                  "`foresight eval` runs it (its policy, scheduler, latency and seed)");
+  cmd->add_option("--method", a->method, "with --sweep: the scheduler")->capture_default_str();
+  cmd->add_option("--delta", a->delta,
+                  "with --sweep: latency in control steps (default: the "
+                  "method's first in the sweep)");
+  cmd->add_option("--theta", a->theta, "with --sweep: foresight_sched's threshold");
+  cmd->add_option("--set", a->sets, "with --sweep: override a sweep config key: key=value");
+  cmd->add_option("--out", a->out,
+                  "output file, .mp4 (every frame) or .png (a filmstrip); default render.mp4 / "
+                  "results/suites/contact_sheet.png");
+  cmd->add_option("--every", a->every, "a .png filmstrip shows every N-th step and the last")
+      ->capture_default_str();
+  cmd->add_option("--size", a->size,
+                  "camera image size, px (video 224, contact sheet 160; a --sweep episode "
+                  "renders what its policy sees)");
+  cmd->add_flag("--contact-sheet", a->sheet, "render the contact sheet of all tasks");
+  cmd->callback([a] {
+    if (a->sheet) {
+      RenderContactSheet(a->out.empty() ? "results/suites/contact_sheet.png" : a->out,
+                         a->size > 0 ? a->size : 160);
       return;
     }
-    FS_CHECK(!task->empty(), "render: --task is required (or --contact-sheet)");
-    const std::string key =
-        (!suite->empty() && task->find('/') == std::string::npos) ? *suite + "/" + *task : *task;
-    RenderVideo(key, *init, *actions, out->empty() ? "render.mp4" : *out, *size > 0 ? *size : 224);
+    FS_CHECK(!a->task.empty(), "render: --task is required (or --contact-sheet)");
+    const std::string key = (!a->suite.empty() && a->task.find('/') == std::string::npos)
+                                ? a->suite + "/" + a->task
+                                : a->task;
+    const std::string out = a->out.empty() ? "render.mp4" : a->out;
+    if (!a->sweep.empty()) {
+      FS_CHECK(a->actions.empty(), "render: --actions and --sweep exclude each other");
+      RenderSweepEpisode(a->sweep, a->sets, key, a->init, a->method, a->delta, a->theta, out,
+                         a->every);
+      return;
+    }
+    RenderVideo(key, a->init, a->actions, out, a->size > 0 ? a->size : 224, a->every);
   });
 }
 

@@ -105,7 +105,7 @@ void EpisodeRunner::FillIdentity(const EpisodeSpec& spec, const sim::TaskSpec& t
   rec.seed = spec.seed;
 }
 
-EpisodeRecord EpisodeRunner::Run(const EpisodeSpec& spec) {
+EpisodeRecord EpisodeRunner::Run(const EpisodeSpec& spec, const StepHook& after_step) {
   const auto t0 = std::chrono::steady_clock::now();
   const sim::TaskSpec& task = sim::FindTask(spec.task_id);
   EpisodeRecord rec;
@@ -119,7 +119,7 @@ EpisodeRecord EpisodeRunner::Run(const EpisodeSpec& spec) {
 
   episode.Reset();
   const std::int64_t cap = options_.max_policy_steps > 0 ? options_.max_policy_steps : -1;
-  const DriveResult drive = DriveEpisode(episode, *sched, render_images_, cap);
+  const DriveResult drive = DriveEpisode(episode, *sched, render_images_, cap, after_step);
   FillFromStats(sched->stats(), options_.control_hz, rec);
   FillOutcome(episode, rec);
   rec.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

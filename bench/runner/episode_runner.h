@@ -64,6 +64,10 @@ struct RunnerCounters {
   std::int64_t scene_builds = 0;
 };
 
+// Called after each step of DriveEpisode with the step index, how long Scheduler::Step took
+// (ms) and whether the step issued a request; returning false ends the loop.
+using StepHook = std::function<bool(std::int64_t step, double step_ms, bool requested)>;
+
 // A task scene + episode kept across episodes of the same start.
 struct CachedStart {
   std::string key;  // task id + "#" + init index
@@ -81,7 +85,9 @@ class EpisodeRunner {
 
   // Runs one episode. Throws foresight::Error for bad specs (unknown task or method, a latency
   // the scheduler rejects); a physics failure or timeout is a normal, unsuccessful record.
-  EpisodeRecord Run(const EpisodeSpec& spec);
+  // `after_step` sees every step (e.g. to render it: StartFor(task, init) before Run gives the
+  // episode Run drives); returning false ends the episode there, as max_policy_steps would.
+  EpisodeRecord Run(const EpisodeSpec& spec, const StepHook& after_step = {});
 
   // The scene + episode of (task, init), built or taken from the cache (exposed for the
   // real-time executor, which drives the same episodes).
@@ -110,10 +116,6 @@ class EpisodeRunner {
   std::list<CachedStart> cache_;  // most recently used first
   RunnerCounters counters_;
 };
-
-// Called after each step of DriveEpisode with the step index, how long Scheduler::Step took
-// (ms) and whether the step issued a request; returning false ends the loop.
-using StepHook = std::function<bool(std::int64_t step, double step_ms, bool requested)>;
 
 struct DriveResult {
   std::int64_t steps = 0;    // policy steps taken

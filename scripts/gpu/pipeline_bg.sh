@@ -30,15 +30,27 @@ stamp "demos"
 # now replaced by RemoveTree); the resume loop stays as a safety net: `foresight demos`
 # resumes from its per-attempt files, so a crash costs one attempt.
 demo_end=$(( $(date +%s) + $(awk "BEGIN { print int(${FS_DEMO_MIN:-7} * 60) }") ))
-demo_shard() {  # demo_shard I N
+# FS_DART_PER_TASK (default 0: none) more demos a task with DART-style noise on the executed
+# actions (FS_DART_NOISE, default 0.2 action units, held 10 steps; `foresight demos
+# --action-noise`) from training init states FS_DART_FIRST_INIT (default 500) on, into their own
+# directory, which every training stage then reads beside the clean demos.
+DATA_DART=/tmp/fsdata_dart
+demo_set() {  # demo_set I N PER_TASK OUT EXTRA-WORDS...
+  local i="$1" n="$2" per="$3" out="$4"
+  shift 4
   while [ $(( demo_end - $(date +%s) )) -gt 10 ]; do
     timeout --signal=INT $(( demo_end - $(date +%s) )) \
-      "$FS" demos --jobs 1 --shard "$1/$2" --per-task "${FS_DEMO_PER_TASK:-50}" --out "$DATA" \
-      --give-up-after 8 >>"$STATE/demos.$1.txt" 2>&1
+      "$FS" demos --jobs 1 --shard "$i/$n" --per-task "$per" --out "$out" \
+      --give-up-after 8 "$@" >>"$STATE/demos.$i.txt" 2>&1
     rc=$?
     [ "$rc" -lt 128 ] && break  # done (0), gave up on some tasks (1), or out of time (124)
-    stamp "demos shard $1/$2 exited with $rc; resuming" >>"$STATE/demos.$1.txt"
+    stamp "demos shard $i/$n exited with $rc; resuming" >>"$STATE/demos.$i.txt"
   done
+}
+demo_shard() {  # demo_shard I N
+  demo_set "$1" "$2" "${FS_DEMO_PER_TASK:-50}" "$DATA"
+  [ "${FS_DART_PER_TASK:-0}" -gt 0 ] && demo_set "$1" "$2" "$FS_DART_PER_TASK" "$DATA_DART" \
+    --action-noise "${FS_DART_NOISE:-0.2}" --first-init "${FS_DART_FIRST_INIT:-500}"
 }
 for i in $(seq 0 $(( ${FS_DEMO_PROCS:-14} - 1 ))); do demo_shard "$i" "${FS_DEMO_PROCS:-14}" & done
 wait
@@ -48,6 +60,13 @@ tail -c 2000 "$STATE/demos.txt" | tr '\r' '\n' | tail -15
 find "$DATA" -name '*_demo.hdf5' | sort | sed "s|^$DATA/||" >"$STATE/demo_files.txt"
 echo "demo files: $(wc -l <"$STATE/demo_files.txt")"
 du -sh "$DATA"
+DATA_PATHS="$DATA"
+if [ "${FS_DART_PER_TASK:-0}" -gt 0 ]; then
+  find "$DATA_DART" -name '*_demo.hdf5' | sort | sed "s|^$DATA_DART/|dart/|" >>"$STATE/demo_files.txt"
+  echo "DART demo files: $(grep -c '^dart/' "$STATE/demo_files.txt")"
+  du -sh "$DATA_DART"
+  DATA_PATHS="$DATA,$DATA_DART"
+fi
 touch "$STATE/demos.done"
 
 train() {  # train RUN MINUTES CLI-WORDS...
@@ -55,7 +74,7 @@ train() {  # train RUN MINUTES CLI-WORDS...
   shift 2
   stamp "train $run ($min min)"
   "$FS" train "$@" --max-minutes "$min" --export-on-stop --no-progress \
-    --out "$RUNS/$run" --set "data.paths=[$DATA]" >"$STATE/$run.log" 2>&1
+    --out "$RUNS/$run" --set "data.paths=[$DATA_PATHS]" >"$STATE/$run.log" 2>&1
   tail -5 "$STATE/$run.log"
   [ -f "$RUNS/$run/checkpoint/model.safetensors" ] && touch "$STATE/$run.done"
 }

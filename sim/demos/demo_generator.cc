@@ -10,8 +10,10 @@
 #include <thread>
 
 #include "core/error.h"
+#include "core/fnv.h"
 #include "core/paths.h"
 #include "core/progress.h"
+#include "core/rng.h"
 #include "sim/expert/expert_runner.h"
 #include "sim/tasks/init_generation.h"
 
@@ -22,12 +24,15 @@ namespace fs = std::filesystem;
 
 std::string Stem(const TaskSpec& task) { return fs::path(task.file).stem().string(); }
 
-fs::path PartsDir(const TaskSpec& task, const std::string& out_dir, int first_init) {
-  const std::string from = first_init > 0 ? "-from-" + std::to_string(first_init) : "";
-  return fs::path(out_dir) / task.suite / ("." + Stem(task) + ".parts" + from);
+fs::path PartsDir(const TaskSpec& task, const DemoGenOptions& o) {
+  const std::string from = o.first_init > 0 ? "-from-" + std::to_string(o.first_init) : "";
+  const std::string noise =
+      o.action_noise > 0 ? StrCat("-noise-", o.action_noise, "x", o.noise_hold_steps) : "";
+  return fs::path(o.out_dir) / task.suite / ("." + Stem(task) + ".parts" + from + noise);
 }
 
-DemoFileInfo InfoFor(const TaskSpec& task, int image_size) {
+DemoFileInfo InfoFor(const TaskSpec& task, const DemoGenOptions& o) {
+  const int image_size = o.image_size;
   DemoFileInfo info;
   info.language_instruction = task.instruction;
   info.suite = task.suite;
@@ -42,9 +47,10 @@ DemoFileInfo InfoFor(const TaskSpec& task, int image_size) {
   std::snprintf(buf, sizeof(buf),
                 "{\"suite\": \"%s\", \"task\": \"%s\", \"task_index\": %d, \"arena\": \"%s\", "
                 "\"image_size\": %d, \"control_hz\": 20, \"num_wait_steps\": 10, "
-                "\"max_steps\": %d, \"init_stream\": \"train\", \"controller\": \"OSC_POSE\"}",
+                "\"max_steps\": %d, \"init_stream\": \"train\", \"controller\": \"OSC_POSE\", "
+                "\"action_noise\": %.17g, \"noise_hold_steps\": %d}",
                 task.suite.c_str(), task.id.c_str(), task.index, task.arena.c_str(), image_size,
-                task.max_steps);
+                task.max_steps, o.action_noise, o.noise_hold_steps);
   info.env_args = buf;
   return info;
 }
@@ -61,7 +67,8 @@ std::string DemoFilePath(const TaskSpec& task, const std::string& out_dir) {
   return (fs::path(out_dir) / task.suite / (Stem(task) + "_demo.hdf5")).string();
 }
 
-bool RecordDemo(const TaskSpec& task, int init_index, int image_size, DemoEpisode* demo) {
+bool RecordDemo(const TaskSpec& task, int init_index, int image_size, DemoEpisode* demo,
+                double action_noise, int noise_hold_steps) {
   const InitState init = GenerateInitState(task, SeedStream::kTrain, init_index);
   auto scene = SceneFor(task, init);
   EpisodeOptions eo;
@@ -91,7 +98,12 @@ bool RecordDemo(const TaskSpec& task, int init_index, int image_size, DemoEpisod
     e.states.insert(e.states.end(), d->qpos, d->qpos + m->nq);
     e.states.insert(e.states.end(), d->qvel, d->qvel + m->nv);
   };
-  const ExpertEpisodeResult r = RunExpertEpisode(episode, {}, record_obs);
+  ActionNoise noise;
+  noise.sigma = action_noise;
+  noise.hold_steps = noise_hold_steps;
+  noise.seed = SeedFor(
+      {Fnv1a64Of(task.id, kFnvTruncatedBasis), static_cast<std::uint64_t>(init_index), 0xDA27});
+  const ExpertEpisodeResult r = RunExpertEpisode(episode, {}, record_obs, {}, noise);
   if (!r.success) return false;
   e.num_samples = static_cast<int>(r.actions.size());
   for (const Action& a : r.actions) e.actions.insert(e.actions.end(), a.begin(), a.end());
@@ -110,6 +122,10 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
            "--size must be in [16, 256] px, got ", options.image_size);
   FS_CHECK(options.jobs >= 1, "--jobs must be >= 1, got ", options.jobs);
   FS_CHECK(options.first_init >= 0, "--first-init must be >= 0, got ", options.first_init);
+  FS_CHECK(options.action_noise >= 0.0 && options.action_noise <= 1.0,
+           "--action-noise must be in [0, 1] (action units), got ", options.action_noise);
+  FS_CHECK(options.noise_hold_steps >= 1, "--noise-hold must be >= 1, got ",
+           options.noise_hold_steps);
   DemoGenReport report;
   std::mutex mu;
   std::atomic<int> budget{options.stop_after_attempts};
@@ -135,7 +151,7 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
           progress.Advance(options.per_task, task.id + " (exists)");
           continue;
         }
-        const fs::path parts = PartsDir(task, options.out_dir, options.first_init);
+        const fs::path parts = PartsDir(task, options);
         fs::create_directories(parts);
         // Resume: count the attempts already decided.
         int attempt = 0, successes = 0;
@@ -160,10 +176,11 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
             break;
           }
           DemoEpisode demo;
-          const bool ok = RecordDemo(task, options.first_init + attempt, options.image_size, &demo);
+          const bool ok = RecordDemo(task, options.first_init + attempt, options.image_size, &demo,
+                                     options.action_noise, options.noise_hold_steps);
           const fs::path base = parts / ("attempt_" + std::to_string(attempt));
           if (ok) {
-            WriteDemoFile(base.string() + ".hdf5", InfoFor(task, options.image_size), {demo});
+            WriteDemoFile(base.string() + ".hdf5", InfoFor(task, options), {demo});
             ++successes;
             progress.Advance(1, task.id);
           } else {
@@ -187,7 +204,7 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
         }
         // Merge the first per_task successes in attempt order.
         {
-          DemoFileWriter writer(final_path, InfoFor(task, options.image_size));
+          DemoFileWriter writer(final_path, InfoFor(task, options));
           int merged = 0;
           for (int i = 0; i < attempt && merged < options.per_task; ++i) {
             const fs::path p = parts / ("attempt_" + std::to_string(i) + ".hdf5");

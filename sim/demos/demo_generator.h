@@ -36,6 +36,11 @@ struct DemoGenOptions {
   // When a task gives up with some successes, write them as its (short) demo file, so training
   // still sees the task; the report lists it under `partial`.
   bool keep_partial = true;
+  // DART-style noise on the executed arm actions (expert_runner.h; the recorded actions stay
+  // the expert's own): sigma 0 = clean demos. Noisy demos are attempts of their own (their own
+  // parts directory), but their final file has the clean ones' name: give them their own --out.
+  double action_noise = 0.0;
+  int noise_hold_steps = 10;
   // Testing aid: stop after this many new attempts in total (-1: no limit), as if interrupted.
   int stop_after_attempts = -1;
 };
@@ -43,9 +48,11 @@ struct DemoGenOptions {
 // <out>/<suite>/<stem>_demo.hdf5 for a task (stem = the task file's stem).
 std::string DemoFilePath(const TaskSpec& task, const std::string& out_dir);
 
-// Runs one expert episode from training init state `init_index`, rendering observations.
-// Returns false (and leaves `demo` unspecified) when the expert fails.
-bool RecordDemo(const TaskSpec& task, int init_index, int image_size, DemoEpisode* demo);
+// Runs one expert episode from training init state `init_index`, rendering observations,
+// with `action_noise` > 0 the executed actions perturbed (the noise stream seeded from the task
+// and the init state). Returns false (and leaves `demo` unspecified) when the expert fails.
+bool RecordDemo(const TaskSpec& task, int init_index, int image_size, DemoEpisode* demo,
+                double action_noise = 0.0, int noise_hold_steps = 10);
 
 struct DemoGenReport {
   int tasks_done = 0;                   // tasks whose final file exists

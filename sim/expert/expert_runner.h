@@ -2,6 +2,7 @@
 #ifndef FORESIGHT_SIM_EXPERT_EXPERT_RUNNER_H_
 #define FORESIGHT_SIM_EXPERT_EXPERT_RUNNER_H_
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -22,6 +23,18 @@ struct ExpertEpisodeResult {
   std::vector<Action> actions;  // the policy-step actions, in order
 };
 
+// DART-style noise injection (Laskey et al. 2017): the action executed is the expert's plus
+// Gaussian noise on the six arm components (clipped to [-1, 1]; the gripper is left alone),
+// while ExpertEpisodeResult::actions keeps the expert's own. A demo recorded this way visits
+// states beside the expert's path, each labelled with the expert's correction there, which a
+// policy that drifts off that path needs and clean demos never show. A draw is held for
+// hold_steps steps, one action chunk by default, so the error builds up as a policy's does.
+struct ActionNoise {
+  double sigma = 0.0;      // standard deviation, action units (1 = 5 cm / 0.5 rad); 0 = off
+  int hold_steps = 10;     // steps a draw is held, >= 1
+  std::uint64_t seed = 0;  // the episode's noise stream
+};
+
 // Called after every policy step with the episode (for recording observations).
 using StepHook = std::function<void(const Episode& episode, const Action& action, int step)>;
 
@@ -29,7 +42,8 @@ using StepHook = std::function<void(const Episode& episode, const Action& action
 // `before_step`, if set, runs before each policy step (e.g. to record the observation).
 ExpertEpisodeResult RunExpertEpisode(Episode& episode, const ExpertOptions& options = {},
                                      const std::function<void(Episode&)>& before_step = {},
-                                     const StepHook& after_step = {});
+                                     const StepHook& after_step = {},
+                                     const ActionNoise& noise = {});
 
 // Evaluates the expert on stored init states [0, num_inits) of `task` with `jobs` threads.
 struct ExpertTaskStats {

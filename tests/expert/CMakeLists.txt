@@ -15,3 +15,9 @@ foresight_add_test(expert_solves_test
 foresight_add_test(future_state_calibration_test
   SOURCES future_state_calibration_test.cc
   LIBS foresight_expert foresight_schedulers)
+foresight_add_test(action_noise_test
+  SOURCES action_noise_test.cc
+  LIBS foresight_expert)
+foresight_add_test(frame_sink_test
+  SOURCES frame_sink_test.cc
+  LIBS foresight_demos)

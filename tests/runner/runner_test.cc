@@ -133,6 +133,26 @@ TEST(DriveEpisode, HookSeesEveryStepAndRequestAndCanStop) {
   EXPECT_EQ(cut.steps, 7);  // the hook ends the loop after the step it returned false for
 }
 
+// `foresight render --sweep` draws every step from Run's hook: rendering there leaves the
+// episode as it was, and a hook that stops ends it as a step cap does.
+TEST(EpisodeRunner, RunsHookRendersWithoutChangingTheEpisode) {
+  EpisodeRunner runner(testing::ScriptedSpec(), ShortEpisodes(40));
+  const EpisodeSpec spec = Spec("foresight_sched", 3);
+  const EpisodeRecord plain = runner.Run(spec);
+  sim::Episode& episode = runner.StartFor(sim::FindTask(spec.task_id), spec.init_index);
+  int frames = 0;
+  const EpisodeRecord drawn = runner.Run(spec, [&](std::int64_t, double, bool) {
+    frames += episode.Observe(true).agentview.empty() ? 0 : 1;
+    return true;
+  });
+  EXPECT_EQ(frames, 40);
+  EXPECT_EQ(NoWall(plain), NoWall(drawn));
+  const EpisodeRecord cut =
+      runner.Run(spec, [](std::int64_t step, double, bool) { return step < 9; });
+  EXPECT_EQ(cut.steps, 10);
+  EXPECT_EQ(cut.failure_reason, "step_cap");
+}
+
 TEST(EpisodeRunner, BadSpecsThrow) {
   EpisodeRunner runner(testing::ScriptedSpec(), ShortEpisodes(5));
   EpisodeSpec s = Spec("nope", 1);
