@@ -44,7 +44,8 @@ void AddDemosCommand(CLI::App& root) {
   cmd->add_option("--action-noise", opts->action_noise,
                   "DART-style noise: std of Gaussian noise added to the executed arm actions "
                   "(action units; the recorded actions stay the expert's); 0 = clean demos. "
-                  "Noisy demos keep the clean file names: give them their own --out")
+                  "Noisy demos keep the clean file names: give them their own --out. At 0.2, "
+                  "training on them lowered sync success (results/train/dart_2026-12-25)")
       ->capture_default_str();
   cmd->add_option("--noise-hold", opts->noise_hold_steps,
                   "steps each noise draw is held (one action chunk)")

@@ -7,8 +7,9 @@
 //       in a built-in 5x7 bitmap font; .mp4 through ffmpeg, .png a filmstrip of every K-th step.
 //   foresight render --sweep CONFIG --task N [--init I] [--method M] [--delta D] [--theta T]
 //                    [--set key=value] [--out FILE.mp4|FILE.png] [--every K]
-//       one episode of a sweep exactly as `foresight eval` runs it (the same record), with the
-//       goal atoms' values at every step: to watch where a failure stops.
+//       one episode of a sweep exactly as `foresight eval --batch 1` runs it (the same record;
+//       a batched sweep rounds the policy's floats otherwise, so its episode can differ), with
+//       the goal atoms' values at every step: to watch where a failure stops.
 //   foresight render --contact-sheet [--out results/suites/contact_sheet.png] [--size PX]
 //       a PNG grid of every task's first frame (agentview after the settle steps, init 0).
 #include <cstdint>
@@ -171,8 +172,8 @@ std::string AtomsText(const sim::Episode& episode) {
   return s.empty() ? "-" : s;
 }
 
-// One episode of a sweep as `foresight eval` runs it (the sweep's policy, scheduler section,
-// latency and seed), each policy step drawn as the policy sees it.
+// One episode of a sweep as `foresight eval --batch 1` runs it (the sweep's policy, scheduler
+// section, latency and seed), each policy step drawn as the policy sees it.
 void RenderSweepEpisode(const std::string& sweep_path, const std::vector<std::string>& sets,
                         const std::string& key, int init, const std::string& method, int delta,
                         std::optional<double> theta, const std::string& out, int every) {
@@ -278,7 +279,7 @@ void AddRenderCommand(CLI::App& root) {
   cmd->add_option("--actions", a->actions, "N x 7 actions (.npy or .csv) instead of the expert");
   cmd->add_option("--sweep", a->sweep,
                   "a sweep config: render its episode of --task, --init, --method, --delta as "
-                  "`foresight eval` runs it (its policy, scheduler, latency and seed)");
+                  "`foresight eval --batch 1` runs it (its policy, scheduler, latency and seed)");
   cmd->add_option("--method", a->method, "with --sweep: the scheduler")->capture_default_str();
   cmd->add_option("--delta", a->delta,
                   "with --sweep: latency in control steps (default: the "

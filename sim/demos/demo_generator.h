@@ -39,6 +39,9 @@ struct DemoGenOptions {
   // DART-style noise on the executed arm actions (expert_runner.h; the recorded actions stay
   // the expert's own): sigma 0 = clean demos. Noisy demos are attempts of their own (their own
   // parts directory), but their final file has the clean ones' name: give them their own --out.
+  // At sigma 0.2 held 10 steps, a round on such demos lowered sync success on exactly their
+  // tasks (results/train/dart_2026-12-25): the expert's stiff P control cancels the noise, so
+  // its labels vary by about sigma across states a 128 px image cannot tell apart.
   double action_noise = 0.0;
   int noise_hold_steps = 10;
   // Testing aid: stop after this many new attempts in total (-1: no limit), as if interrupted.
