@@ -48,7 +48,12 @@ void AddDemosCommand(CLI::App& root) {
                   "training on them lowered sync success (results/train/dart_2026-12-25)")
       ->capture_default_str();
   cmd->add_option("--noise-hold", opts->noise_hold_steps,
-                  "steps each noise draw is held (one action chunk)")
+                  "steps each noise draw is held (one action chunk; a burst's length)")
+      ->capture_default_str();
+  cmd->add_option("--noise-burst-gap", opts->noise_burst_gap,
+                  "perturb and recover: noise only in bursts of --noise-hold steps, this many "
+                  "steps apart on average, with clean expert recovery between; training masks "
+                  "the targets a burst came before in their chunk. 0 = noise on every step")
       ->capture_default_str();
   cmd->add_flag("!--no-partial", opts->keep_partial,
                 "write no file for a task that ends short of --per-task demos");

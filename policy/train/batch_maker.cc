@@ -64,6 +64,16 @@ BatchMaker::BatchMaker(const DemoSource& source, std::vector<int> episodes, cons
       need_images_(need_images) {
   FS_CHECK(model_.num_cameras >= 2, model.name, ": training needs 2 camera slots, config has ",
            model_.num_cameras);
+  // The correction module learns the state that the committed actions lead to; in a noisy
+  // demo the executed actions were not the recorded ones, so that target would be wrong.
+  if (IsCorrection(cfg_.mode)) {
+    for (int e : episodes_) {
+      const auto& p = source_.episode(e).perturbed;
+      FS_CHECK(std::find(p.begin(), p.end(), 1) == p.end(), cfg.source, ": episode ", e, " (",
+               source_.episode(e).task,
+               ") was recorded with action noise; correction training needs clean demos");
+    }
+  }
   auto tok = text::MakeTokenizer(tokenizer);
   text::PromptOptions opts = tokenizer.prompt;
   opts.max_len = model_.max_token_len;
@@ -87,12 +97,16 @@ SampleAlignment BatchMaker::Draw(std::int64_t step, int i) const {
   switch (cfg_.mode) {
     case TrainMode::kBc: {
       auto [e, t] = sampler_.DrawFrame(rng);
-      return AlignBc(e, t, sampler_.length(e), H);
+      SampleAlignment s = AlignBc(e, t, sampler_.length(e), H);
+      MaskAfterPerturbation(source_.episode(e).perturbed, s);
+      return s;
     }
     case TrainMode::kVlash: {
       auto [e, t] = sampler_.DrawFrame(rng);
       const int k = static_cast<int>(rng.Below(cfg_.max_offset + 1));
-      return AlignVlash(e, t, k, sampler_.length(e), H);
+      SampleAlignment s = AlignVlash(e, t, k, sampler_.length(e), H);
+      MaskAfterPerturbation(source_.episode(e).perturbed, s);
+      return s;
     }
     case TrainMode::kCorrectionStage1:
     case TrainMode::kCorrectionStage2: {

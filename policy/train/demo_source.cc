@@ -20,6 +20,8 @@ std::string FingerprintEpisodes(const std::vector<DemoEpisode>& episodes) {
     f.Bytes(&n, sizeof(n));
     f.Bytes(e.actions.data(), e.actions.size() * sizeof(Action));
     f.Bytes(e.proprio.data(), e.proprio.size() * sizeof(Proprio));
+    // Only when present, so that clean data keeps the fingerprint it had before the flag.
+    if (!e.perturbed.empty()) f.Bytes(e.perturbed.data(), e.perturbed.size());
     // Every 8th frame's images: enough to tell datasets apart without hashing gigabytes.
     for (int t = 0; t < n; t += 8) {
       f.Bytes(e.agentview[t].pixels.data(), e.agentview[t].pixels.size());
@@ -40,6 +42,8 @@ InMemoryDemoSource::InMemoryDemoSource(std::vector<DemoEpisode> episodes)
     FS_CHECK(e.agentview.size() == n && e.wrist.size() == n && e.proprio.size() == n,
              "demo episode ", i, " (", e.task, "): ", n, " actions but ", e.agentview.size(),
              " agentview, ", e.wrist.size(), " wrist, ", e.proprio.size(), " proprio frames");
+    FS_CHECK(e.perturbed.empty() || e.perturbed.size() == n, "demo episode ", i, " (", e.task,
+             "): ", n, " actions but ", e.perturbed.size(), " perturbed flags");
   }
   fingerprint_ = FingerprintEpisodes(episodes_);
 }

@@ -23,6 +23,9 @@ struct DemoEpisode {
   std::vector<ImageU8> wrist;      // one per frame
   std::vector<Proprio> proprio;    // one per frame
   std::vector<Action> actions;     // one per frame: the action taken at that frame
+  // One per frame, or empty: 1 where the executed action was not actions[t] (demos recorded
+  // with action noise). A chunk's targets after such a frame are masked out of the loss.
+  std::vector<std::uint8_t> perturbed;
   int length() const { return static_cast<int>(actions.size()); }
 };
 
@@ -61,7 +64,8 @@ std::vector<std::string> FindDemoFiles(const std::vector<std::string>& paths);
 
 // Reads LIBERO-layout files: data/demo_<i>/obs/{agentview_rgb, eye_in_hand_rgb, ee_pos, ee_ori,
 // gripper_states} and data/demo_<i>/actions; the instruction from the attribute
-// "language_instruction" (on data/ or the root) or problem_info's JSON. Images are flipped to
+// "language_instruction" (on data/ or the root) or problem_info's JSON; data/demo_<i>/perturbed
+// when present (foresight's noisy demos). Images are flipped to
 // top-row-first when the file's attribute "image_origin" says "bottom" (robosuite's raw layout).
 // Files are read `threads` at a time; throws foresight::Error naming the file and dataset.
 std::unique_ptr<DemoSource> LoadHdf5Demos(const std::vector<std::string>& files,

@@ -195,6 +195,11 @@ std::vector<DemoEpisode> ReadFile(const std::string& path, int max_episodes) {
     }
     e.agentview = ReadImages(f, g + "/obs/agentview_rgb", flip, frames);
     e.wrist = ReadImages(f, g + "/obs/eye_in_hand_rgb", flip, frames);
+    if (Exists(f.id(), g + "/perturbed")) {
+      ReadDataset(f, g + "/perturbed", H5T_NATIVE_UINT8, e.perturbed);
+      FS_CHECK(static_cast<int>(e.perturbed.size()) == frames, path, ": dataset '", g,
+               "/perturbed' has ", e.perturbed.size(), " entries, actions have ", frames);
+    }
     out.push_back(std::move(e));
   }
   return out;

@@ -18,6 +18,16 @@ void FillTargets(int start, int length, int chunk_len, SampleAlignment& s) {
   }
 }
 
+void MaskAfterPerturbation(const std::vector<std::uint8_t>& perturbed, SampleAlignment& s) {
+  if (perturbed.empty()) return;
+  bool seen = false;
+  for (size_t i = 0; i < s.step_valid.size(); ++i) {
+    if (seen) s.step_valid[i] = 0;
+    const size_t f = static_cast<size_t>(s.target_start) + i;
+    if (f < perturbed.size() && perturbed[f]) seen = true;
+  }
+}
+
 SampleAlignment AlignBc(int episode, int t, int length, int chunk_len) {
   FS_CHECK(t >= 0 && t < length, "frame ", t, " outside an episode of ", length, " frames");
   SampleAlignment s;

@@ -28,6 +28,12 @@ struct SampleAlignment {
 // Chunk target frames [start, start + chunk_len) clamped to length - 1, with validity flags.
 void FillTargets(int start, int length, int chunk_len, SampleAlignment& s);
 
+// Masks (step_valid = 0) each target that a perturbed frame comes before within the chunk:
+// target i is kept only if no frame in [target_start, target_start + i) is perturbed. The state
+// at such a target depends on noise the sample's input never showed, so its label is a
+// response to that noise. `perturbed` is per frame, or empty (nothing masked).
+void MaskAfterPerturbation(const std::vector<std::uint8_t>& perturbed, SampleAlignment& s);
+
 // BC: images, state and targets all at t.
 SampleAlignment AlignBc(int episode, int t, int length, int chunk_len);
 // VLASH: images at t; state and targets at t + k (k clamped so that t + k < length).

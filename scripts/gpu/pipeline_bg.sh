@@ -33,7 +33,11 @@ demo_end=$(( $(date +%s) + $(awk "BEGIN { print int(${FS_DEMO_MIN:-7} * 60) }") 
 # FS_DART_PER_TASK (default 0: none) more demos a task with DART-style noise on the executed
 # actions (FS_DART_NOISE, default 0.2 action units, held 10 steps; `foresight demos
 # --action-noise`) from training init states FS_DART_FIRST_INIT (default 500) on, into their own
-# directory, which every training stage then reads beside the clean demos.
+# directory, which every training stage then reads beside the clean demos. FS_DART_HOLD (default
+# 10) steps a draw is held; FS_DART_BURST_GAP > 0 (default 0) makes it perturb-and-recover
+# bursts of FS_DART_HOLD steps about that many steps apart (`--noise-burst-gap`);
+# FS_DART_TASK_STRIDE S (default 1) gives noisy demos only to tasks whose index in the full
+# task list is a multiple of S, so that the others are a control trained in the same round.
 DATA_DART=/tmp/fsdata_dart
 demo_set() {  # demo_set I N PER_TASK OUT EXTRA-WORDS...
   local i="$1" n="$2" per="$3" out="$4"
@@ -49,8 +53,11 @@ demo_set() {  # demo_set I N PER_TASK OUT EXTRA-WORDS...
 }
 demo_shard() {  # demo_shard I N
   demo_set "$1" "$2" "${FS_DEMO_PER_TASK:-50}" "$DATA"
-  [ "${FS_DART_PER_TASK:-0}" -gt 0 ] && demo_set "$1" "$2" "$FS_DART_PER_TASK" "$DATA_DART" \
-    --action-noise "${FS_DART_NOISE:-0.2}" --first-init "${FS_DART_FIRST_INIT:-500}"
+  local stride="${FS_DART_TASK_STRIDE:-1}"
+  [ "${FS_DART_PER_TASK:-0}" -gt 0 ] && (
+    demo_set "$(( stride * $1 ))" "$(( stride * $2 ))" "$FS_DART_PER_TASK" "$DATA_DART" \
+      --action-noise "${FS_DART_NOISE:-0.2}" --first-init "${FS_DART_FIRST_INIT:-500}" \
+      --noise-hold "${FS_DART_HOLD:-10}" --noise-burst-gap "${FS_DART_BURST_GAP:-0}")
 }
 for i in $(seq 0 $(( ${FS_DEMO_PROCS:-14} - 1 ))); do demo_shard "$i" "${FS_DEMO_PROCS:-14}" & done
 wait

@@ -135,7 +135,7 @@ bool DemoEpisode::operator==(const DemoEpisode& o) const {
          agentview_rgb == o.agentview_rgb && eye_in_hand_rgb == o.eye_in_hand_rgb &&
          ee_pos == o.ee_pos && ee_ori == o.ee_ori && gripper_states == o.gripper_states &&
          joint_states == o.joint_states && actions == o.actions && state_dim == o.state_dim &&
-         states == o.states && rewards == o.rewards && dones == o.dones;
+         states == o.states && rewards == o.rewards && dones == o.dones && perturbed == o.perturbed;
 }
 
 bool DemoFileInfo::operator==(const DemoFileInfo& o) const {
@@ -187,7 +187,8 @@ void DemoFileWriter::Append(const DemoEpisode& e) {
           e.ee_pos.size() == 3u * n && e.ee_ori.size() == 3u * n &&
           e.gripper_states.size() == 2u * n && e.joint_states.size() == 7u * n &&
           e.actions.size() == 7u * n && e.states.size() == static_cast<size_t>(n) * e.state_dim &&
-          e.rewards.size() == static_cast<size_t>(n) && e.dones.size() == static_cast<size_t>(n),
+          e.rewards.size() == static_cast<size_t>(n) && e.dones.size() == static_cast<size_t>(n) &&
+          (e.perturbed.empty() || e.perturbed.size() == static_cast<size_t>(n)),
       path_, ": demo arrays do not match num_samples ", n);
   const std::string name = "demo_" + std::to_string(count_);
   const hid_t g = H5Gcreate2(data_, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
@@ -212,6 +213,9 @@ void DemoFileWriter::Append(const DemoEpisode& e) {
                e.states.data(), false);
   WriteDataset(g, "rewards", H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {U(n)}, e.rewards.data(), false);
   WriteDataset(g, "dones", H5T_NATIVE_UINT8, H5T_STD_U8LE, {U(n)}, e.dones.data(), false);
+  if (!e.perturbed.empty()) {
+    WriteDataset(g, "perturbed", H5T_NATIVE_UINT8, H5T_STD_U8LE, {U(n)}, e.perturbed.data(), false);
+  }
   H5Gclose(g);
   ++count_;
   total_ += n;
@@ -320,6 +324,9 @@ DemoEpisode DemoReader::Read(const std::string& demo) const {
     e.state_dim = static_cast<int>(dims[1]);
     e.rewards = ReadDataset<double>(g, where, "rewards", H5T_NATIVE_DOUBLE, 1, nullptr);
     e.dones = ReadDataset<std::uint8_t>(g, where, "dones", H5T_NATIVE_UINT8, 1, nullptr);
+    if (H5Lexists(g, "perturbed", H5P_DEFAULT) > 0) {
+      e.perturbed = ReadDataset<std::uint8_t>(g, where, "perturbed", H5T_NATIVE_UINT8, 1, nullptr);
+    }
   } catch (...) {
     H5Gclose(g);
     throw;

@@ -14,6 +14,8 @@
 //   /data/demo_<i>/states               f64 N x (1 + nq + nv) flattened [time, qpos, qvel]
 //   /data/demo_<i>/rewards              f64 N       1 at the final (successful) step, else 0
 //   /data/demo_<i>/dones                u8  N       1 at the final step
+//   /data/demo_<i>/perturbed            u8  N       only in demos recorded with action noise:
+//                                                   1 where the executed action was not actions[t]
 // Observation t is what the policy saw before taking actions[t]. A file is written whole
 // (temp file, then rename), and its `complete` attribute is set last, so a reader never sees a
 // half-written file as valid.
@@ -42,6 +44,7 @@ struct DemoEpisode {
   std::vector<double> states;                 // N * state_dim
   std::vector<double> rewards;                // N
   std::vector<std::uint8_t> dones;            // N
+  std::vector<std::uint8_t> perturbed;        // N, or empty (no noise: the dataset is absent)
 
   bool operator==(const DemoEpisode& o) const;
 };

@@ -28,7 +28,9 @@ fs::path PartsDir(const TaskSpec& task, const DemoGenOptions& o) {
   const std::string from = o.first_init > 0 ? "-from-" + std::to_string(o.first_init) : "";
   const std::string noise =
       o.action_noise > 0 ? StrCat("-noise-", o.action_noise, "x", o.noise_hold_steps) : "";
-  return fs::path(o.out_dir) / task.suite / ("." + Stem(task) + ".parts" + from + noise);
+  const std::string bursts =
+      o.action_noise > 0 && o.noise_burst_gap > 0 ? StrCat("-every-", o.noise_burst_gap) : "";
+  return fs::path(o.out_dir) / task.suite / ("." + Stem(task) + ".parts" + from + noise + bursts);
 }
 
 DemoFileInfo InfoFor(const TaskSpec& task, const DemoGenOptions& o) {
@@ -48,9 +50,9 @@ DemoFileInfo InfoFor(const TaskSpec& task, const DemoGenOptions& o) {
                 "{\"suite\": \"%s\", \"task\": \"%s\", \"task_index\": %d, \"arena\": \"%s\", "
                 "\"image_size\": %d, \"control_hz\": 20, \"num_wait_steps\": 10, "
                 "\"max_steps\": %d, \"init_stream\": \"train\", \"controller\": \"OSC_POSE\", "
-                "\"action_noise\": %.17g, \"noise_hold_steps\": %d}",
+                "\"action_noise\": %.17g, \"noise_hold_steps\": %d, \"noise_burst_gap\": %d}",
                 task.suite.c_str(), task.id.c_str(), task.index, task.arena.c_str(), image_size,
-                task.max_steps, o.action_noise, o.noise_hold_steps);
+                task.max_steps, o.action_noise, o.noise_hold_steps, o.noise_burst_gap);
   info.env_args = buf;
   return info;
 }
@@ -68,7 +70,7 @@ std::string DemoFilePath(const TaskSpec& task, const std::string& out_dir) {
 }
 
 bool RecordDemo(const TaskSpec& task, int init_index, int image_size, DemoEpisode* demo,
-                double action_noise, int noise_hold_steps) {
+                ActionNoise noise) {
   const InitState init = GenerateInitState(task, SeedStream::kTrain, init_index);
   auto scene = SceneFor(task, init);
   EpisodeOptions eo;
@@ -98,9 +100,6 @@ bool RecordDemo(const TaskSpec& task, int init_index, int image_size, DemoEpisod
     e.states.insert(e.states.end(), d->qpos, d->qpos + m->nq);
     e.states.insert(e.states.end(), d->qvel, d->qvel + m->nv);
   };
-  ActionNoise noise;
-  noise.sigma = action_noise;
-  noise.hold_steps = noise_hold_steps;
   noise.seed = SeedFor(
       {Fnv1a64Of(task.id, kFnvTruncatedBasis), static_cast<std::uint64_t>(init_index), 0xDA27});
   const ExpertEpisodeResult r = RunExpertEpisode(episode, {}, record_obs, {}, noise);
@@ -111,6 +110,7 @@ bool RecordDemo(const TaskSpec& task, int init_index, int image_size, DemoEpisod
   e.dones.assign(e.num_samples, 0);
   e.rewards.back() = 1.0;
   e.dones.back() = 1;
+  e.perturbed = r.perturbed;
   *demo = std::move(e);
   return true;
 }
@@ -126,6 +126,8 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
            "--action-noise must be in [0, 1] (action units), got ", options.action_noise);
   FS_CHECK(options.noise_hold_steps >= 1, "--noise-hold must be >= 1, got ",
            options.noise_hold_steps);
+  FS_CHECK(options.noise_burst_gap >= 0, "--noise-burst-gap must be >= 0, got ",
+           options.noise_burst_gap);
   DemoGenReport report;
   std::mutex mu;
   std::atomic<int> budget{options.stop_after_attempts};
@@ -176,8 +178,12 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
             break;
           }
           DemoEpisode demo;
-          const bool ok = RecordDemo(task, options.first_init + attempt, options.image_size, &demo,
-                                     options.action_noise, options.noise_hold_steps);
+          ActionNoise noise;
+          noise.sigma = options.action_noise;
+          noise.hold_steps = options.noise_hold_steps;
+          noise.burst_gap = options.noise_burst_gap;
+          const bool ok =
+              RecordDemo(task, options.first_init + attempt, options.image_size, &demo, noise);
           const fs::path base = parts / ("attempt_" + std::to_string(attempt));
           if (ok) {
             WriteDemoFile(base.string() + ".hdf5", InfoFor(task, options), {demo});

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "sim/demos/demo_file.h"
+#include "sim/expert/expert_runner.h"
 #include "sim/tasks/task_spec.h"
 
 namespace foresight::sim {
@@ -44,6 +45,9 @@ struct DemoGenOptions {
   // its labels vary by about sigma across states a 128 px image cannot tell apart.
   double action_noise = 0.0;
   int noise_hold_steps = 10;
+  // > 0: the noise comes in bursts of noise_hold_steps steps about this many steps apart
+  // (perturb and recover, ActionNoise::burst_gap); 0: on every step (DART).
+  int noise_burst_gap = 0;
   // Testing aid: stop after this many new attempts in total (-1: no limit), as if interrupted.
   int stop_after_attempts = -1;
 };
@@ -52,10 +56,10 @@ struct DemoGenOptions {
 std::string DemoFilePath(const TaskSpec& task, const std::string& out_dir);
 
 // Runs one expert episode from training init state `init_index`, rendering observations,
-// with `action_noise` > 0 the executed actions perturbed (the noise stream seeded from the task
-// and the init state). Returns false (and leaves `demo` unspecified) when the expert fails.
+// with `noise.sigma` > 0 the executed actions perturbed (noise.seed is replaced by one from the
+// task and the init state). Returns false (and leaves `demo` unspecified) when the expert fails.
 bool RecordDemo(const TaskSpec& task, int init_index, int image_size, DemoEpisode* demo,
-                double action_noise = 0.0, int noise_hold_steps = 10);
+                ActionNoise noise = {});
 
 struct DemoGenReport {
   int tasks_done = 0;                   // tasks whose final file exists

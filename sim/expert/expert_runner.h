@@ -21,6 +21,9 @@ struct ExpertEpisodeResult {
   int policy_steps = 0;         // steps after the settle steps
   std::string last_phase;       // the expert segment running at the end
   std::vector<Action> actions;  // the policy-step actions, in order
+  // One flag per action: 1 where the executed action was not actions[t] (ActionNoise on).
+  // Empty when no noise was applied.
+  std::vector<std::uint8_t> perturbed;
 };
 
 // DART-style noise injection (Laskey et al. 2017): the action executed is the expert's plus
@@ -29,9 +32,17 @@ struct ExpertEpisodeResult {
 // states beside the expert's path, each labelled with the expert's correction there, which a
 // policy that drifts off that path needs and clean demos never show. A draw is held for
 // hold_steps steps, one action chunk by default, so the error builds up as a policy's does.
+//
+// With burst_gap > 0 the noise comes in bursts instead (perturb and recover): one draw held
+// for hold_steps steps, then clean steps until the next burst, burst_gap steps apart on average
+// (uniform in [burst_gap / 2, 3 * burst_gap / 2]). A large sigma then pushes the hand a visible
+// distance off its path, and the clean steps after it are the expert's recovery from there.
+// Training masks every action target that a perturbed step came before within its chunk
+// (BatchMaker), so the recovery is learnt and the noise is not.
 struct ActionNoise {
   double sigma = 0.0;      // standard deviation, action units (1 = 5 cm / 0.5 rad); 0 = off
-  int hold_steps = 10;     // steps a draw is held, >= 1
+  int hold_steps = 10;     // steps a draw is held (a burst's length), >= 1
+  int burst_gap = 0;       // 0: noise on every step (DART); > 0: mean steps between bursts
   std::uint64_t seed = 0;  // the episode's noise stream
 };
 

@@ -73,12 +73,55 @@ TEST(ActionNoise, SeededOffAtZeroAndLabelsStayTheExperts) {
   EXPECT_TRUE(a.result.success) << a.result.status << " in " << a.result.last_phase;
 }
 
+// Perturb and recover: noise only in bursts of hold_steps, at least burst_gap / 2 clean steps
+// apart, flagged per step; the expert recovers from each push and still solves the task.
+TEST(ActionNoise, BurstsPushTheHandOffAndTheExpertRecovers) {
+  const Rolled clean = Rollout({});
+  EXPECT_TRUE(clean.result.perturbed.empty());
+  ActionNoise noise;
+  noise.sigma = 0.6;
+  noise.hold_steps = 4;
+  noise.burst_gap = 30;
+  noise.seed = 3;
+  const Rolled a = Rollout(noise);
+  ASSERT_EQ(a.result.perturbed.size(), a.result.actions.size());
+  std::vector<std::pair<int, int>> bursts;  // [first, last] flagged steps
+  for (int t = 0; t < static_cast<int>(a.result.perturbed.size()); ++t) {
+    if (!a.result.perturbed[t]) continue;
+    if (!bursts.empty() && t <= bursts.back().second + 1) {
+      bursts.back().second = t;
+    } else {
+      bursts.push_back({t, t});
+    }
+  }
+  ASSERT_GE(bursts.size(), 2u) << a.result.actions.size() << " steps";
+  EXPECT_GE(bursts[0].first, 15);
+  for (size_t i = 0; i < bursts.size(); ++i) {
+    EXPECT_LE(bursts[i].second - bursts[i].first + 1, 4) << "burst " << i;
+    if (i > 0) {
+      EXPECT_GE(bursts[i].first - bursts[i - 1].second - 1, 15) << "gap before " << i;
+    }
+  }
+  // The steps before the first burst are the clean episode's.
+  for (int t = 0; t < bursts[0].first; ++t) EXPECT_EQ(a.result.actions[t], clean.result.actions[t]);
+  // The first burst pushes the hand more than a centimetre off the clean path.
+  const int end = bursts[0].second + 1;
+  ASSERT_LT(end, static_cast<int>(std::min(a.path.size(), clean.path.size())));
+  double dev = 0.0;
+  for (int k = 0; k < 3; ++k) dev += std::pow(a.path[end][k] - clean.path[end][k], 2);
+  EXPECT_GT(std::sqrt(dev), 0.01);
+  EXPECT_TRUE(a.result.success) << a.result.status << " in " << a.result.last_phase;
+}
+
 TEST(ActionNoise, RejectsBadSettings) {
   ActionNoise bad;
   bad.sigma = -0.1;
   EXPECT_THROW(Rollout(bad), Error);
   bad.sigma = 0.1;
   bad.hold_steps = 0;
+  EXPECT_THROW(Rollout(bad), Error);
+  bad.hold_steps = 4;
+  bad.burst_gap = -1;
   EXPECT_THROW(Rollout(bad), Error);
 }
 

@@ -65,7 +65,8 @@ fs::path TempDir(const std::string& name) {
 TEST(DemoFile, RoundTripIsExact) {
   const fs::path dir = TempDir("demo_rt");
   const std::string path = (dir / "t_demo.hdf5").string();
-  const std::vector<DemoEpisode> demos = {MakeDemo(5, 8, 1), MakeDemo(3, 8, 2)};
+  std::vector<DemoEpisode> demos = {MakeDemo(5, 8, 1), MakeDemo(3, 8, 2)};
+  demos[1].perturbed = {0, 1, 0};  // a noisy demo's flags round-trip; a clean one has none
   WriteDemoFile(path, MakeInfo(), demos);
   EXPECT_FALSE(fs::exists(path + ".tmp"));
   DemoReader r(path);
@@ -74,6 +75,7 @@ TEST(DemoFile, RoundTripIsExact) {
   EXPECT_EQ(r.demos()[0], "demo_0");
   EXPECT_TRUE(r.Read("demo_0") == demos[0]);
   EXPECT_TRUE(r.Read("demo_1") == demos[1]);
+  EXPECT_TRUE(r.Read("demo_0").perturbed.empty());
   EXPECT_THROW(r.Read("demo_2"), Error);
   fs::remove_all(dir);
 }

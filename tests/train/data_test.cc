@@ -27,6 +27,24 @@ TEST(SamplersTest, BcTargetsStartAtTAndMaskPastTheEnd) {
   EXPECT_EQ(s.step_valid, (std::vector<std::uint8_t>{1, 1, 1, 0, 0}));
 }
 
+// A perturbed frame's executed action was not its label, so every later target in the chunk
+// is the expert's answer to noise the sample's input never showed; the frame's own stays.
+TEST(SamplersTest, PerturbationMasksOnlyTheTargetsAfterIt) {
+  const std::vector<std::uint8_t> perturbed = {0, 0, 0, 1, 1, 0, 0, 0, 0, 0};
+  SampleAlignment s = AlignBc(0, 1, 10, 5);
+  MaskAfterPerturbation(perturbed, s);
+  EXPECT_EQ(s.step_valid, (std::vector<std::uint8_t>{1, 1, 1, 0, 0}));
+  s = AlignBc(0, 4, 10, 5);  // starts on the burst's last frame
+  MaskAfterPerturbation(perturbed, s);
+  EXPECT_EQ(s.step_valid, (std::vector<std::uint8_t>{1, 0, 0, 0, 0}));
+  s = AlignBc(0, 5, 10, 5);  // the recovery after it: all kept
+  MaskAfterPerturbation(perturbed, s);
+  EXPECT_EQ(s.step_valid, (std::vector<std::uint8_t>{1, 1, 1, 1, 1}));
+  s = AlignBc(0, 7, 10, 5);  // past the end stays masked; no flags = nothing more masked
+  MaskAfterPerturbation({}, s);
+  EXPECT_EQ(s.step_valid, (std::vector<std::uint8_t>{1, 1, 1, 0, 0}));
+}
+
 TEST(SamplersTest, VlashShiftsStateAndTargetsButNotImages) {
   SampleAlignment s = AlignVlash(0, 4, 3, 20, 4);
   EXPECT_EQ(s.image_t, 4);
@@ -163,6 +181,43 @@ TEST_F(BatchTest, FutureStateShiftsOnlyStage1sState) {
   }
 }
 
+TEST_F(BatchTest, PerturbedDemosMaskBcTargetsAndCorrectionRefusesThem) {
+  std::vector<DemoEpisode> eps = testing::MakeFixture(2, 3, 25);
+  for (auto& e : eps) {
+    e.perturbed.assign(e.length(), 0);
+    for (int t = 10; t < 13; ++t) e.perturbed[t] = 1;
+  }
+  InMemoryDemoSource noisy(eps);
+  EXPECT_NE(noisy.Fingerprint(), source_->Fingerprint());
+  BatchMaker maker(noisy, episodes_, cfg_, model_, stats_, tok_);
+  const int H = model_.chunk_len;
+  int masked = 0;
+  for (int step = 0; step < 10; ++step) {
+    const Batch b = maker.Make(step);
+    for (int i = 0; i < b.size; ++i) {
+      const SampleAlignment& s = b.samples[i];
+      for (int h = 0; h < H; ++h) {
+        const int f = s.target_start + h;
+        // a flagged frame (10, 11, 12) in [target_start, f)
+        const bool after_burst = std::max(s.target_start, 10) < std::min(f, 13);
+        const bool past_end = f >= 25;
+        EXPECT_EQ(b.step_mask[i * H + h], after_burst || past_end ? 0.0f : 1.0f)
+            << "start " << s.target_start << " h " << h;
+        masked += after_burst && !past_end;
+      }
+    }
+  }
+  EXPECT_GT(masked, 0);
+  cfg_.mode = TrainMode::kCorrectionStage1;
+  cfg_.init_from = "x";
+  try {
+    BatchMaker bad(noisy, episodes_, cfg_, model_, stats_, tok_);
+    FAIL() << "correction training accepted noisy demos";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("needs clean demos"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(BatchTest, BatchesDependOnlyOnTheStep) {
   BatchMaker maker(*source_, episodes_, cfg_, model_, stats_, tok_);
   Batch a = maker.Make(5), b = maker.Make(5), c = maker.Make(6);
@@ -260,6 +315,7 @@ void WriteDemoFile(const std::string& path, const std::vector<DemoEpisode>& eps)
     write(obs, "gripper_states", H5T_NATIVE_DOUBLE, {n, 2}, grip.data());
     write(obs, "agentview_rgb", H5T_NATIVE_UINT8, {n, h, w, 3}, av.data());
     write(obs, "eye_in_hand_rgb", H5T_NATIVE_UINT8, {n, h, w, 3}, wr.data());
+    if (!e.perturbed.empty()) write(g, "perturbed", H5T_NATIVE_UINT8, {n}, e.perturbed.data());
     H5Gclose(obs);
     H5Gclose(g);
   }
@@ -270,6 +326,7 @@ void WriteDemoFile(const std::string& path, const std::vector<DemoEpisode>& eps)
 TEST(Hdf5DemosTest, RoundTripsTheLiberoLayout) {
   auto eps = testing::MakeFixture(1, 3, 9, 16);
   for (auto& e : eps) e.task = "pick_block";
+  eps[1].perturbed = {0, 0, 1, 1, 0, 0, 0, 0, 0};
   const auto dir = std::filesystem::temp_directory_path() / "foresight_train_h5";
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "pick_block_demo.hdf5").string();
@@ -285,6 +342,8 @@ TEST(Hdf5DemosTest, RoundTripsTheLiberoLayout) {
   EXPECT_EQ(e.proprio, eps[1].proprio);
   EXPECT_EQ(e.agentview[4].pixels, eps[1].agentview[4].pixels);
   EXPECT_EQ(e.wrist[8].pixels, eps[1].wrist[8].pixels);
+  EXPECT_EQ(e.perturbed, eps[1].perturbed);
+  EXPECT_TRUE(src->episode(0).perturbed.empty());
   std::vector<DemoEpisode> first2(eps.begin(), eps.begin() + 2);
   EXPECT_EQ(src->Fingerprint(), FingerprintEpisodes(first2));
   // A file without the images fails naming the dataset.
