@@ -195,10 +195,7 @@ void RenderSweepEpisode(const std::string& sweep_path, const std::vector<std::st
            theta ? StrCat(", theta ", *theta) : "",
            seen.empty() ? std::string(" (none of that task, init and method)")
                         : StrCat(" (its deltas: ", seen, ")"));
-  RunnerOptions ropt;
-  ropt.control_hz = config.control_hz;
-  ropt.max_policy_steps = config.max_policy_steps;
-  ropt.method_policies = config.method_policies;
+  RunnerOptions ropt = RunnerOptionsFor(config);
   ropt.force_render = true;
   EpisodeRunner runner(config.policy, ropt);
   sim::Episode& episode = runner.StartFor(t, init);

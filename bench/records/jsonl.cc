@@ -9,15 +9,11 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/strings.h"
 
 namespace foresight {
 
 namespace {
-
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 // The whole decompressed text of a gzip file (a packed log is read once, by report and compare).
 std::string ReadGzip(const std::string& path) {

@@ -35,10 +35,7 @@ RealtimeCompareSummary RunRealtimeComparison(const SweepConfig& config,
       options.out_dir.empty() ? RepoPath("results/" + config.name) : options.out_dir;
   std::filesystem::create_directories(dir);
   const std::vector<SweepPoint> points = ExpandSweep(config);
-  RunnerOptions ropt;
-  ropt.control_hz = config.control_hz;
-  ropt.max_policy_steps = config.max_policy_steps;
-  ropt.method_policies = config.method_policies;
+  const RunnerOptions ropt = RunnerOptionsFor(config);
   EpisodeRunner runner(config.policy, ropt);
   EpisodeRunner sim_runner(config.policy, ropt);
   std::ofstream log(dir + "/realtime.jsonl", std::ios::trunc);

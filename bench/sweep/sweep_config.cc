@@ -324,6 +324,14 @@ std::string PointKey(const SweepPoint& p) {
   return EpisodeKey(r);
 }
 
+RunnerOptions RunnerOptionsFor(const SweepConfig& config) {
+  RunnerOptions o;
+  o.control_hz = config.control_hz;
+  o.max_policy_steps = config.max_policy_steps;
+  o.method_policies = config.method_policies;
+  return o;
+}
+
 std::vector<SweepPoint> ExpandSweep(const SweepConfig& c) {
   // (task order, init) -> points of that start, in insertion order
   std::map<std::pair<int, int>, std::vector<SweepPoint>> by_start;

@@ -108,6 +108,10 @@ struct SweepPoint {
 // ablation's points that coincide with main ones are dropped).
 std::vector<SweepPoint> ExpandSweep(const SweepConfig& config);
 
+// The runner settings a sweep's episodes run under: its control rate, step cap and
+// per-method policies (the pool constructor of EpisodeRunner takes the policies from its pool).
+RunnerOptions RunnerOptionsFor(const SweepConfig& config);
+
 // The EpisodeKey a point's record will have.
 std::string PointKey(const SweepPoint& point);
 

@@ -289,9 +289,7 @@ SweepSummary RunSweep(const SweepConfig& config, const SweepOptions& options) {
     progress = std::make_unique<Progress>(StrCat("eval ", config.name), sum.total_points,
                                           sum.already_done);
   }
-  RunnerOptions ropt;
-  ropt.control_hz = config.control_hz;
-  ropt.max_policy_steps = config.max_policy_steps;
+  const RunnerOptions ropt = RunnerOptionsFor(config);
   // Runs one point and appends its record unless it was recorded before.
   auto run_point = [&](EpisodeRunner& runner, const SweepPoint& point) {
     EpisodeRecord rec = runner.Run(point.spec);

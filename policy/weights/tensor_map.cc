@@ -6,16 +6,12 @@
 #include <set>
 
 #include "core/error.h"
+#include "core/strings.h"
 
 namespace foresight::weights {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 // Returns shard path -> tensor names the index assigns to it.
 std::map<std::string, std::set<std::string>> ReadIndex(const std::string& path) {

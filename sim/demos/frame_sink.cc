@@ -5,18 +5,11 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "core/strings.h"
 #include "core/image_io.h"
 #include "sim/demos/bitmap_font.h"
 
 namespace foresight::sim {
-namespace {
-
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-}  // namespace
 
 ImageU8 ComposeFrame(const Observation& obs, const std::string& line1, const std::string& line2) {
   const ImageU8 pair = HStack({&obs.agentview, &obs.wrist});

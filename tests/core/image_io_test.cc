@@ -5,17 +5,12 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "tests/core/solid_image.h"
 
 namespace foresight {
 namespace {
 
-ImageU8 Solid(int w, int h, std::uint8_t v) {
-  ImageU8 im;
-  im.width = w;
-  im.height = h;
-  im.pixels.assign(static_cast<size_t>(w) * h * 3, v);
-  return im;
-}
+using foresight::testing::Solid;
 
 TEST(ImageIoTest, HStackPlacesImagesSideBySide) {
   ImageU8 a = Solid(2, 2, 10), b = Solid(3, 1, 200);

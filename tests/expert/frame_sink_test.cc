@@ -6,17 +6,12 @@
 #include <filesystem>
 
 #include "core/error.h"
+#include "tests/core/solid_image.h"
 
 namespace foresight::sim {
 namespace {
 
-ImageU8 Solid(int w, int h, std::uint8_t v) {
-  ImageU8 f;
-  f.width = w;
-  f.height = h;
-  f.pixels.assign(static_cast<size_t>(w) * h * 3, v);
-  return f;
-}
+using foresight::testing::Solid;
 
 TEST(FrameGrid, PlacesFramesLeftToRightThenDown) {
   const ImageU8 g = FrameGrid({Solid(4, 2, 100), Solid(4, 2, 150), Solid(4, 2, 200)}, 2);
