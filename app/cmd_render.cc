@@ -220,14 +220,10 @@ void RenderSweepEpisode(const std::string& sweep_path, const std::vector<std::st
 
 void RenderContactSheet(const std::string& out, int size) {
   const auto& tasks = sim::AllTasks();
-  const int cols = 10;
   const int label_h = sim::kGlyphH + 4;
-  const int rows = static_cast<int>((tasks.size() + cols - 1) / cols);
-  ImageU8 sheet;
-  sheet.width = cols * size;
-  sheet.height = rows * (size + label_h);
-  sheet.channels = 3;
-  sheet.pixels.assign(static_cast<size_t>(sheet.width) * sheet.height * 3, 0);
+  // Each tile is its label strip above the task's first evaluation frame; FrameGrid lays them
+  // out ten to a row, one row a suite.
+  std::vector<ImageU8> tiles;
   for (size_t i = 0; i < tasks.size(); ++i) {
     const TaskSpec& t = tasks[i];
     const auto states = EvalStatesOrGenerate(t, 0);
@@ -237,19 +233,21 @@ void RenderContactSheet(const std::string& out, int size) {
     sim::Episode episode(scene, states[0], eo);
     episode.Reset();
     const Observation obs = episode.Observe(true);
-    const int x0 = static_cast<int>(i % cols) * size;
-    const int y0 = static_cast<int>(i / cols) * (size + label_h);
+    ImageU8 tile;
+    tile.width = size;
+    tile.height = size + label_h;
+    tile.channels = 3;
+    tile.pixels.assign(static_cast<size_t>(tile.width) * tile.height * 3, 0);
     for (int y = 0; y < size; ++y) {
-      std::memcpy(sheet.Row(y0 + label_h + y) + static_cast<size_t>(x0) * 3, obs.agentview.Row(y),
-                  static_cast<size_t>(size) * 3);
+      std::memcpy(tile.Row(label_h + y), obs.agentview.Row(y), static_cast<size_t>(size) * 3);
     }
-    std::string suite = t.suite.substr(t.suite.find('_') + 1);
-    char label[64];
-    std::snprintf(label, sizeof(label), "%s %d", suite.c_str(), t.index);
-    sim::DrawText(sheet, x0 + 2, y0 + 2, label, {255, 255, 255});
+    const std::string suite = t.suite.substr(t.suite.find('_') + 1);
+    sim::DrawText(tile, 2, 2, StrCat(suite, " ", t.index), {255, 255, 255});
+    tiles.push_back(std::move(tile));
     std::fprintf(stderr, "\rcontact sheet %zu/%zu", i + 1, tasks.size());
   }
   std::fprintf(stderr, "\n");
+  const ImageU8 sheet = sim::FrameGrid(tiles, 10);
   const auto parent = std::filesystem::path(out).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
   WritePng(out, sheet);
