@@ -5,8 +5,8 @@
 #include <filesystem>
 
 #include "core/error.h"
-#include "core/strings.h"
 #include "core/image_io.h"
+#include "core/strings.h"
 #include "sim/demos/bitmap_font.h"
 
 namespace foresight::sim {
