@@ -233,14 +233,7 @@ void RenderContactSheet(const std::string& out, int size) {
     sim::Episode episode(scene, states[0], eo);
     episode.Reset();
     const Observation obs = episode.Observe(true);
-    ImageU8 tile;
-    tile.width = size;
-    tile.height = size + label_h;
-    tile.channels = 3;
-    tile.pixels.assign(static_cast<size_t>(tile.width) * tile.height * 3, 0);
-    for (int y = 0; y < size; ++y) {
-      std::memcpy(tile.Row(label_h + y), obs.agentview.Row(y), static_cast<size_t>(size) * 3);
-    }
+    ImageU8 tile = PadTop(obs.agentview, label_h, 0);
     const std::string suite = t.suite.substr(t.suite.find('_') + 1);
     sim::DrawText(tile, 2, 2, StrCat(suite, " ", t.index), {255, 255, 255});
     tiles.push_back(std::move(tile));

@@ -3,6 +3,7 @@
 #include <stb_image_write.h>
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdlib>
 #include <cstring>
 
@@ -33,6 +34,18 @@ ImageU8 HStack(const std::vector<const ImageU8*>& images) {
     }
     x0 += im->width;
   }
+  return out;
+}
+
+ImageU8 PadTop(const ImageU8& image, int rows, std::uint8_t fill) {
+  FS_CHECK(rows >= 0, "PadTop: rows must be >= 0, got ", rows);
+  ImageU8 out;
+  out.width = image.width;
+  out.height = image.height + rows;
+  out.channels = image.channels;
+  out.pixels.assign(static_cast<size_t>(out.width) * out.height * out.channels, fill);
+  std::copy(image.pixels.begin(), image.pixels.end(),
+            out.pixels.begin() + static_cast<std::ptrdiff_t>(rows) * out.width * out.channels);
   return out;
 }
 

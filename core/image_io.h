@@ -2,6 +2,7 @@
 #ifndef FORESIGHT_CORE_IMAGE_IO_H_
 #define FORESIGHT_CORE_IMAGE_IO_H_
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ void WritePng(const std::string& path, const ImageU8& image);
 
 // Places images left to right on one canvas (heights may differ; missing rows are black).
 ImageU8 HStack(const std::vector<const ImageU8*>& images);
+
+// The image below a band of `rows` rows of value `fill` (room for a label above a frame).
+ImageU8 PadTop(const ImageU8& image, int rows, std::uint8_t fill);
 
 // Mean absolute per-channel difference between two images of the same size, in [0, 255].
 double MeanAbsDiff(const ImageU8& a, const ImageU8& b);

@@ -15,14 +15,7 @@ ImageU8 ComposeFrame(const Observation& obs, const std::string& line1, const std
   const ImageU8 pair = HStack({&obs.agentview, &obs.wrist});
   const int scale = pair.width >= 400 ? 2 : 1;
   const int band = (kGlyphH + 3) * 2 * scale + 4;
-  ImageU8 f;
-  f.width = pair.width;
-  f.height = pair.height + band;
-  f.channels = 3;
-  f.pixels.assign(static_cast<size_t>(f.width) * f.height * 3, 20);
-  for (int y = 0; y < pair.height; ++y) {
-    std::memcpy(f.Row(y + band), pair.Row(y), static_cast<size_t>(pair.width) * 3);
-  }
+  ImageU8 f = PadTop(pair, band, 20);
   auto fit = [&](std::string s) {
     const int max_chars = (f.width - 4) / ((kGlyphW + 1) * scale);
     if (static_cast<int>(s.size()) > max_chars) s = s.substr(0, std::max(0, max_chars - 2)) + "..";

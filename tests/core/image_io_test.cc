@@ -22,6 +22,18 @@ TEST(ImageIoTest, HStackPlacesImagesSideBySide) {
   EXPECT_EQ(s.Row(1)[2 * 3], 0);  // b has one row only
 }
 
+TEST(ImageIoTest, PadTopPutsABandAboveTheImage) {
+  const ImageU8 p = PadTop(Solid(3, 2, 90), 4, 7);
+  EXPECT_EQ(p.width, 3);
+  EXPECT_EQ(p.height, 6);
+  EXPECT_EQ(p.channels, 3);
+  for (int y = 0; y < 6; ++y) {
+    for (int x = 0; x < 3 * 3; ++x) EXPECT_EQ(p.Row(y)[x], y < 4 ? 7 : 90) << y << " " << x;
+  }
+  EXPECT_EQ(PadTop(Solid(3, 2, 90), 0, 7).pixels, Solid(3, 2, 90).pixels);
+  EXPECT_THROW(PadTop(Solid(1, 1, 0), -1, 0), Error);
+}
+
 TEST(ImageIoTest, WritePngCreatesFileAndFailsOnBadDir) {
   const std::string path = ::testing::TempDir() + "x.png";
   WritePng(path, Solid(4, 4, 128));
