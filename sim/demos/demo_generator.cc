@@ -128,6 +128,10 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
            options.noise_hold_steps);
   FS_CHECK(options.noise_burst_gap >= 0, "--noise-burst-gap must be >= 0, got ",
            options.noise_burst_gap);
+  ActionNoise noise;  // RecordDemo seeds it per task and init state
+  noise.sigma = options.action_noise;
+  noise.hold_steps = options.noise_hold_steps;
+  noise.burst_gap = options.noise_burst_gap;
   DemoGenReport report;
   std::mutex mu;
   std::atomic<int> budget{options.stop_after_attempts};
@@ -178,10 +182,6 @@ DemoGenReport GenerateDemos(const std::vector<const TaskSpec*>& tasks,
             break;
           }
           DemoEpisode demo;
-          ActionNoise noise;
-          noise.sigma = options.action_noise;
-          noise.hold_steps = options.noise_hold_steps;
-          noise.burst_gap = options.noise_burst_gap;
           const bool ok =
               RecordDemo(task, options.first_init + attempt, options.image_size, &demo, noise);
           const fs::path base = parts / ("attempt_" + std::to_string(attempt));
